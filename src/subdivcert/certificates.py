@@ -1,0 +1,160 @@
+"""Certificate records and deterministic, atomic writers (CSV, LaTeX, JSON, manifest).
+
+Formats are specified in ``docs/certificates.md``.  Every write goes to a
+temporary file in the target directory, is fsync'ed, and is renamed over the
+target (``os.replace``), so a reader (or an interrupted run) only ever sees the
+old or the new file.  Output is deterministic: no timestamps, sorted keys,
+``\\n`` line endings.
+"""
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import os
+import tempfile
+from decimal import Decimal, ROUND_CEILING, ROUND_FLOOR, localcontext
+from fractions import Fraction
+from pathlib import Path
+from typing import Iterable, Sequence
+
+FORMAT = "subdivcert-cert/1"
+
+
+def atomic_write_bytes(path: os.PathLike | str, data: bytes) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def atomic_write_text(path, text: str) -> None:
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def fmt_rational(x) -> str:
+    """Exact ``p/q`` (or ``p``)."""
+    return str(Fraction(x))
+
+
+def fmt_decimal(x, digits: int = 12, rounding: str = "nearest") -> str:
+    """A decimal with ``digits`` significant digits of an exact rational.
+
+    ``rounding`` is ``nearest``, ``down`` (toward -inf) or ``up`` (toward +inf);
+    directed rounding is used for certified bounds so the printed decimal is
+    itself a valid bound.
+    """
+    x = Fraction(x)
+    if x == 0:
+        return "0"
+    with localcontext() as ctx:
+        ctx.prec = digits
+        ctx.rounding = {"nearest": "ROUND_HALF_EVEN", "down": ROUND_FLOOR, "up": ROUND_CEILING}[rounding]
+        d = Decimal(x.numerator) / Decimal(x.denominator)
+    s = format(d, "e") if (abs(d) < Decimal("1e-6") or abs(d) >= Decimal("1e12")) else format(d, "f")
+    return s
+
+
+def csv_text(header: Sequence[str], rows: Iterable[Sequence]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for r in rows:
+        w.writerow(["" if v is None else v for v in r])
+    return buf.getvalue()
+
+
+def json_text(obj) -> str:
+    return json.dumps(obj, sort_keys=True, indent=1, ensure_ascii=False) + "\n"
+
+
+def latex_escape(s: str) -> str:
+    repl = {"&": r"\&", "%": r"\%", "#": r"\#", "_": r"\_", "{": r"\{", "}": r"\}", "~": r"\textasciitilde{}", "^": r"\^{}"}
+    return "".join(repl.get(ch, ch) for ch in str(s))
+
+
+def latex_table(header: Sequence[str], rows: Iterable[Sequence], caption: str = "", label: str = "", colspec: str | None = None, raw: bool = False) -> str:
+    """A booktabs ``tabular`` (inside a ``table`` float when a caption is given).
+
+    Cells are escaped unless ``raw`` (then they are trusted LaTeX, e.g. ``$\\frac{1}{4}$``).
+    The output compiles with ``booktabs`` loaded.
+    """
+    esc = (lambda s: str(s)) if raw else latex_escape
+    colspec = colspec or ("l" * len(header))
+    lines = []
+    if caption:
+        lines += [r"\begin{table}[htbp]", r"\centering", r"\small"]
+    lines += [r"\begin{tabular}{" + colspec + "}", r"\toprule", " & ".join(esc(h) for h in header) + r" \\", r"\midrule"]
+    for r in rows:
+        lines.append(" & ".join("" if v is None else esc(v) for v in r) + r" \\")
+    lines += [r"\bottomrule", r"\end{tabular}"]
+    if caption:
+        lines.append(r"\caption{" + latex_escape(caption) + "}")
+        if label:
+            lines.append(r"\label{" + label + "}")
+        lines.append(r"\end{table}")
+    return "\n".join(lines) + "\n"
+
+
+def sha256_file(path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def tool_versions() -> dict:
+    import sys
+
+    import flint
+    import mpmath
+    import numpy
+    import sympy
+
+    from . import __version__
+
+    return {
+        "python": "%d.%d" % sys.version_info[:2],
+        "python-flint": flint.__version__,
+        "sympy": sympy.__version__,
+        "mpmath": mpmath.__version__,
+        "numpy": numpy.__version__,
+        "subdivcert": __version__,
+    }
+
+
+def write_manifest(out_dir) -> Path:
+    """``MANIFEST.json``: sha256 of every file under ``out_dir`` (sorted), tool versions."""
+    out_dir = Path(out_dir)
+    files = {}
+    for p in sorted(out_dir.rglob("*")):
+        if p.is_file() and p.name != "MANIFEST.json" and not p.name.startswith("."):
+            files[p.relative_to(out_dir).as_posix()] = sha256_file(p)
+    path = out_dir / "MANIFEST.json"
+    atomic_write_text(path, json_text({"format": "subdivcert-manifest/1", "files": files, "tools": tool_versions()}))
+    return path
+
+
+def scheme_record(scheme) -> dict:
+    return {"name": scheme.name, "mask": [fmt_rational(c) for c in scheme.mask], "offset": scheme.offset}
+
+
+def laurent_record(L) -> dict:
+    return {"mask": [fmt_rational(c) for c in L.coeffs()], "offset": L.offset}
+
+
+def family_record(fam) -> dict:
+    return {"name": fam.name, "param": fam.param, "a0": laurent_record(fam.a0), "a1": laurent_record(fam.a1)}

@@ -1,0 +1,226 @@
+"""The norms ``N_l(b) = max_{0 <= j < 2^l} sum_n |b^[l]_{j + 2^l n}|``.
+
+``b^[l](z) = b(z) b(z^2) ... b(z^(2^(l-1)))`` (DFH §3, CLLY eq. (10)).  The
+residue class of a coefficient is its *exponent* modulo ``2^l``; the class
+index ``j`` reported everywhere is that residue (so it does not depend on how
+the mask is stored).  ``N_l`` is invariant under shifting ``b`` by ``z^k``
+(classes are permuted) and under ``z -> 1/z``.
+
+Two paths:
+
+* :func:`norm_exact` / :func:`class_sums_exact` — exact rationals, through an
+  integer FLINT product (``fmpz_poly``).  Proved: the value is exact.
+* :func:`norm_enclosure` — float64 (numpy) with an a-priori rounding-error
+  bound, returning rationals ``lo <= N_l(b) <= hi``.  Proved: the enclosure,
+  under IEEE-754 binary64 round-to-nearest, no overflow (checked), and an
+  absolute underflow slack that is added.  The error argument:
+
+  Let ``u = 2^-53``.  Each float coefficient of b has relative error <= u.
+  Each output coefficient of a convolution with ``m`` taps is a sum of at most
+  ``m`` products; in any summation order its error is at most
+  ``gamma_m * sum |x_i||y_i|`` with ``gamma_m = m u / (1 - m u)`` (Higham,
+  *Accuracy and Stability*, §3.1).  By induction over the l factors, the
+  computed ``c`` satisfies ``|c^ - c| <= theta_l P`` coefficientwise, where
+  ``P = |b|^[l]`` and ``1 + theta_l = ((1+u)(1+gamma_m))^l``.  P itself is
+  computed in float (non-negative terms) with ``P <= P^/(1 - theta_l)``.
+  Class sums of ``k`` terms get a further factor ``1/(1 - gamma_k)``.
+  Everything after the float pass is done in exact Fractions.
+
+``l`` is capped by a memory estimate (:func:`estimate_bytes`); beyond the cap
+the functions raise :class:`NormTooLarge` with the estimate.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Optional
+
+import flint
+import numpy as np
+
+from .laurent import Laurent
+
+U = Fraction(1, 2 ** 53)
+UNDERFLOW_SLACK = Fraction(1, 2 ** 1000)
+DEFAULT_MEMORY_LIMIT = 4 * 2 ** 30  # bytes
+
+
+class NormTooLarge(MemoryError):
+    """Raised before a computation whose estimated memory exceeds the limit."""
+
+
+def _gamma(m: int) -> Fraction:
+    return m * U / (1 - m * U)
+
+
+def iterated_length(b: Laurent, ell: int) -> int:
+    """Number of coefficients of ``b^[l]``: ``(len(b) - 1)(2^l - 1) + 1``."""
+    lo, hi = b.support
+    return (hi - lo) * (2 ** ell - 1) + 1
+
+
+def iterated_offset(b: Laurent, ell: int) -> int:
+    """Lowest exponent of ``b^[l]``: ``offset(b) (2^l - 1)``."""
+    return b.offset * (2 ** ell - 1)
+
+
+def estimate_bytes(b: Laurent, ell: int, exact: bool = False) -> int:
+    """Memory estimate of computing ``N_l(b)``: float path 8 B/coefficient times
+    a working factor 4; exact path the bit size of the integer coefficients."""
+    n = iterated_length(b, ell)
+    if not exact:
+        return 32 * n
+    D, ints = b.integer_form()
+    bits = ell * (max(abs(x) for x in ints).bit_length() + len(ints).bit_length() + D.bit_length()) + 64
+    return 3 * n * (bits // 8 + 16)
+
+
+def _check_memory(b: Laurent, ell: int, exact: bool, limit: int) -> None:
+    if ell < 1:
+        raise ValueError("ell must be >= 1")
+    est = estimate_bytes(b, ell, exact)
+    if est > limit:
+        raise NormTooLarge(
+            f"N_{ell} needs about {est / 2**30:.1f} GiB ({iterated_length(b, ell)} coefficients); limit is {limit / 2**30:.1f} GiB"
+        )
+
+
+# ------------------------------------------------------------------ exact
+def iterated_integer_coeffs(b: Laurent, ell: int) -> tuple[int, list[int], int]:
+    """``(D^l, C, e)``: ``b^[l] = D^-l z^e sum_i C[i] z^i`` with integer C, exactly."""
+    D, ints = b.integer_form()
+    base = flint.fmpz_poly(ints)
+    c = flint.fmpz_poly([1])
+    for _ in range(ell):  # b^[l](z) = b(z) b^[l-1](z^2)
+        c = base * c.inflate(2)
+    return D ** ell, [int(x) for x in c.coeffs()], iterated_offset(b, ell)
+
+
+def _class_sums_int(C: list[int], e: int, ell: int) -> list[int]:
+    M = 2 ** ell
+    out = [0] * M
+    # coefficient C[i] has exponent e + i, class (e + i) mod M
+    for r in range(M):
+        j = (e + r) % M
+        out[j] = sum(abs(x) for x in C[r::M])
+    return out
+
+
+def class_sums_exact(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> list[Fraction]:
+    """Exact ``sum_n |b^[l]_{j + 2^l n}|`` for every class ``j`` (index = exponent mod 2^l)."""
+    _check_memory(b, ell, True, memory_limit)
+    Dl, C, e = iterated_integer_coeffs(b, ell)
+    return [Fraction(s, Dl) for s in _class_sums_int(C, e, ell)]
+
+
+def norm_exact(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Fraction:
+    """``N_l(b)`` exactly.  Anchor: DFH eq. (1), ``N_1(b_2) = 9/8``, ``N_2(b_2) = 117/128``."""
+    _check_memory(b, ell, True, memory_limit)
+    Dl, C, e = iterated_integer_coeffs(b, ell)
+    return Fraction(max(_class_sums_int(C, e, ell)), Dl)
+
+
+def argmax_class_exact(b: Laurent, ell: int) -> tuple[int, Fraction]:
+    sums = class_sums_exact(b, ell)
+    j = max(range(len(sums)), key=lambda k: (sums[k], -k))
+    return j, sums[j]
+
+
+# ------------------------------------------------------------------- fast
+def _float_coeffs(b: Laurent) -> np.ndarray:
+    arr = np.array([float(c) for c in b.coeffs()], dtype=np.float64)
+    return arr
+
+
+def iterated_float(bf: np.ndarray, ell: int) -> np.ndarray:
+    """Float coefficients of ``b^[l]`` (lowest exponent first) by
+    ``c_l(z) = b(z) c_{l-1}(z^2)``.  An estimate on its own; see :func:`norm_enclosure`."""
+    c = np.ones(1)
+    for _ in range(ell):
+        up = np.zeros(2 * len(c) - 1)
+        up[::2] = c
+        c = np.convolve(up, bf)
+    return c
+
+
+def class_sums_float(c: np.ndarray, e: int, ell: int) -> np.ndarray:
+    """Float class sums of ``|c|``, indexed by exponent class ``(e + i) mod 2^l``."""
+    M = 2 ** ell
+    n = len(c)
+    pad = (-n) % M
+    a = np.abs(c)
+    if pad:
+        a = np.concatenate([a, np.zeros(pad)])
+    s = a.reshape(-1, M).sum(axis=0)
+    # position r holds exponents e + r (mod M): class j = (e + r) mod M
+    return np.roll(s, e % M)
+
+
+@dataclass(frozen=True)
+class Enclosure:
+    """A certified enclosure ``lo <= value <= hi`` (exact rationals)."""
+
+    lo: Fraction
+    hi: Fraction
+    argmax: int  # the class whose float sum is largest
+
+    def less_than_one(self) -> Optional[bool]:
+        """True if proved < 1, False if proved >= 1, None if undecided ('unknown')."""
+        if self.hi < 1:
+            return True
+        if self.lo >= 1:
+            return False
+        return None
+
+    def midpoint_float(self) -> float:
+        return float((self.lo + self.hi) / 2)
+
+
+def norm_enclosure(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Enclosure:
+    """Certified ``[lo, hi]`` containing ``N_l(b)``, from a float64 pass (see module docstring)."""
+    _check_memory(b, ell, False, memory_limit)
+    bf = _float_coeffs(b)
+    m = len(bf)
+    c = iterated_float(bf, ell)
+    P = iterated_float(np.abs(bf), ell)
+    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(P))):
+        raise OverflowError("float overflow in the fast path; use the exact path")
+    e = iterated_offset(b, ell)
+    S = class_sums_float(c, e, ell)
+    T = class_sums_float(P, e, ell)
+    K = -(-len(c) // 2 ** ell)  # terms per class
+    theta = ((1 + U) * (1 + _gamma(m))) ** ell - 1
+    gk = _gamma(K + 1)
+    cP = theta / (1 - theta)
+    jmax = int(np.argmax(S))
+    # upper: max_j (S_j + cP T_j) / (1 - gk); bound the max by max S + cP max T
+    Smax = Fraction(float(S.max()))
+    Tmax = Fraction(float(T.max()))
+    slack = UNDERFLOW_SLACK * len(c)
+    hi = (Smax + cP * Tmax / (1 - gk)) / (1 - gk) + slack
+    lo = Fraction(float(S[jmax])) / (1 + gk) - cP * Fraction(float(T[jmax])) / (1 - gk) ** 2 - slack
+    return Enclosure(max(lo, Fraction(0)), hi, jmax)
+
+
+def norm_float(b: Laurent, ell: int) -> float:
+    """An *estimate* of ``N_l(b)`` (float, no bound).  For plots and search guidance only."""
+    bf = _float_coeffs(b)
+    c = iterated_float(bf, ell)
+    return float(class_sums_float(c, iterated_offset(b, ell), ell).max())
+
+
+def norm_certified_less_than_one(b: Laurent, ell: int) -> tuple[bool, Fraction, str]:
+    """Decide ``N_l(b) < 1``: fast enclosure first, exact when undecided.
+
+    Returns ``(decision, value_or_bound, how)`` where ``how`` is ``"exact"``
+    (value is N_l exactly) or ``"enclosure"`` (value is the proved upper bound
+    when deciding True, the proved lower bound when deciding False).
+    """
+    enc = norm_enclosure(b, ell)
+    dec = enc.less_than_one()
+    if dec is True:
+        return True, enc.hi, "enclosure"
+    if dec is False:
+        return False, enc.lo, "enclosure"
+    v = norm_exact(b, ell)
+    return v < 1, v, "exact"
