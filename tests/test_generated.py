@@ -1,0 +1,44 @@
+"""CI certificate diffing: regenerating into a fresh directory reproduces the
+committed ``generated/`` byte for byte (and so is deterministic).
+
+This runs the whole of ``subdivcert reproduce`` once (the same command as
+``make reproduce-tables``).
+"""
+import filecmp
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+GEN = ROOT / "generated"
+
+
+def _tree(d: Path):
+    return sorted(p.relative_to(d).as_posix() for p in d.rglob("*") if p.is_file() and not p.name.startswith("."))
+
+
+@pytest.mark.slow
+def test_regeneration_matches_committed(tmp_path):
+    if not (GEN / "MANIFEST.json").exists():
+        pytest.fail("generated/ is missing: run `make reproduce-tables` and commit it")
+    out = tmp_path / "gen"
+    r = subprocess.run([sys.executable, "-m", "subdivcert", "reproduce", "--out", str(out), "--jobs", "2"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=1800)
+    assert r.returncode == 0, r.stderr[-2000:]
+    committed, fresh = _tree(GEN), _tree(out)
+    assert committed == fresh, f"file sets differ: only committed {set(committed) - set(fresh)}, only fresh {set(fresh) - set(committed)}"
+    differing = [f for f in committed if not filecmp.cmp(GEN / f, out / f, shallow=False)]
+    assert not differing, f"regenerated files differ from the committed ones: {differing[:20]}"
+
+
+def test_manifest_hashes_match_files():
+    import hashlib
+    import json
+
+    man = json.loads((GEN / "MANIFEST.json").read_text())
+    for rel, h in man["files"].items():
+        assert hashlib.sha256((GEN / rel).read_bytes()).hexdigest() == h, rel
+    assert set(man["files"]) == set(_tree(GEN)) - {"MANIFEST.json"}
