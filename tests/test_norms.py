@@ -80,3 +80,9 @@ def test_memory_refusal():
         norms.norm_exact(b, 40)
     with pytest.raises(ValueError):
         norms.norm_exact(b, 0)
+
+
+@given(masks, st.integers(1, 7), st.integers(8, 80))
+def test_fixed_point_enclosure_contains_exact(b, l, prec):
+    enc = norms.norm_enclosure_fixed(b, l, prec)
+    assert enc.lo <= norms.norm_exact(b, l) <= enc.hi

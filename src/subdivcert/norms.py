@@ -202,6 +202,44 @@ def norm_enclosure(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMI
     return Enclosure(max(lo, Fraction(0)), hi, jmax)
 
 
+def norm_enclosure_fixed(b: Laurent, ell: int, prec: int = 128, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Enclosure:
+    """Certified ``[lo, hi]`` containing ``N_l(b)`` from fixed-point integers (``prec`` bits).
+
+    The middle tier between :func:`norm_enclosure` (float64; its bound is
+    ``theta * |b|^[l]``, useless when cancellation is large, e.g. CLLY S_20
+    with gamma = 9) and :func:`norm_exact`.  Proved error bound: with
+    ``delta = 2^-prec``, ``B = floor(2^prec b)``, and each step
+    ``X_k = floor(B * X_{k-1}(z^2) / 2^prec)`` (exact integer FLINT products),
+    the represented ``c^_k = X_k / 2^prec`` satisfies
+    ``|c^_k - c_k|_inf <= E_k`` with
+    ``E_k = m delta H_{k-1} + beta E_{k-1} + delta``, ``E_0 = 0``, where ``m`` is
+    the number of taps, ``beta = sum |b_i|`` and ``H_{k-1} >= |c^_{k-1}|_inf``
+    (from the integer height).  A class sum of ``K`` terms is then off by at
+    most ``K E_l``.  All bound arithmetic is in exact Fractions.
+    """
+    _check_memory(b, ell, False, memory_limit)
+    cs = b.coeffs()
+    m = len(cs)
+    B = [(c.numerator << prec) // c.denominator for c in cs]
+    base = flint.fmpz_poly(B)
+    delta = Fraction(1, 2 ** prec)
+    beta = sum(abs(c) for c in cs)
+    X = flint.fmpz_poly([1 << prec])
+    E = Fraction(0)
+    for _ in range(ell):
+        H = Fraction(2 ** X.height_bits(), 2 ** prec)
+        E = m * delta * H + beta * E + delta
+        X = (base * X.inflate(2)) // (1 << prec)
+    C = [int(x) for x in X.coeffs()]
+    e = iterated_offset(b, ell)
+    # X may have lost leading zeros only at the top (length is fixed by the product); pad
+    sums = _class_sums_int(C, e, ell)
+    K = -(-iterated_length(b, ell) // 2 ** ell)
+    j = max(range(len(sums)), key=lambda k: sums[k])
+    S = Fraction(sums[j], 2 ** prec)
+    return Enclosure(max(S - K * E, Fraction(0)), S + K * E, j)
+
+
 def norm_float(b: Laurent, ell: int) -> float:
     """An *estimate* of ``N_l(b)`` (float, no bound).  For plots and search guidance only."""
     bf = _float_coeffs(b)
@@ -216,11 +254,12 @@ def norm_certified_less_than_one(b: Laurent, ell: int) -> tuple[bool, Fraction, 
     (value is N_l exactly) or ``"enclosure"`` (value is the proved upper bound
     when deciding True, the proved lower bound when deciding False).
     """
-    enc = norm_enclosure(b, ell)
-    dec = enc.less_than_one()
-    if dec is True:
-        return True, enc.hi, "enclosure"
-    if dec is False:
-        return False, enc.lo, "enclosure"
+    for tier in (norm_enclosure, norm_enclosure_fixed):
+        enc = tier(b, ell)
+        dec = enc.less_than_one()
+        if dec is True:
+            return True, enc.hi, "enclosure"
+        if dec is False:
+            return False, enc.lo, "enclosure"
     v = norm_exact(b, ell)
     return v < 1, v, "exact"
