@@ -1,0 +1,31 @@
+"""The independent checker: re-proves subdivcert certificates from the mask alone.
+
+Trust model (``docs/certificates.md`` is the contract): this package imports
+only the Python standard library and nothing from the rest of ``subdivcert``
+(``tests/test_checker.py`` enforces both by parsing every module with
+``ast``).  It shares no code with the fast path and trusts none of its
+numbers: ``b_gamma`` is re-derived from the mask by exact synthetic division,
+``b^[l]`` by an exact Kronecker product in Python integers, and every bound
+(cover, outside, brackets, degenerate ends, exact endpoints with Sturm
+sequences) is recomputed in exact rationals.  Floats appear only in the
+printed claim text.
+
+Public API:
+
+* :func:`check_certificate` ``(obj: dict) -> CheckResult``
+* :func:`check_file` ``(path) -> CheckResult`` (raises
+  :class:`CertificateFormatError`, a ``ValueError``, on unreadable input)
+* :func:`main` ``(argv) -> int``: ``python -m subdivcert.checker [PATH...]
+  [--all DIR] [--sample N] [--verbose]``; exit 0 / 1 / 2.
+
+What is proved: the mathematical claim of the certificate kind (norm equality,
+``N_l < 1`` hence C^gamma, the parameter set's components with certified or
+exact ends).  What is assumed: the theorems listed in ``CheckResult.hypotheses``.
+"""
+from __future__ import annotations
+
+from .cli import main, sample
+from .core import FORMAT, check_certificate, check_file, load_file
+from .result import CertificateFormatError, CheckResult
+
+__all__ = ["check_certificate", "check_file", "load_file", "main", "sample", "CheckResult", "CertificateFormatError", "FORMAT"]

@@ -1,0 +1,146 @@
+"""``python -m subdivcert.checker [PATH...] [--all DIR] [--sample N] [--verbose]``.
+
+Exit codes: 0 every certificate re-proved; 1 some certificate not re-proved
+(each named, with the reason); 2 unreadable input (or bad arguments).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+
+from .core import FORMAT, check_file
+from .result import CertificateFormatError
+
+
+class _Usage(Exception):
+    pass
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise _Usage(message)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="python -m subdivcert.checker",
+                description="Independent checker: re-proves subdivcert certificates from the mask alone (standard library only).",
+                epilog="example:\n  python -m subdivcert.checker --all generated --sample 20",
+                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("paths", nargs="*", metavar="PATH", help="certificate JSON files")
+    p.add_argument("--all", metavar="DIR", action="append", default=[], help="every certificate (*.json) under DIR")
+    p.add_argument("--sample", type=int, metavar="N", help="a deterministic sample of about N files (see sample())")
+    p.add_argument("--verbose", "-v", action="store_true", help="print every re-proved sub-claim")
+    return p
+
+
+def _name_of(path: Path) -> str:
+    try:
+        obj = json.loads(path.read_text("utf-8"))
+        rec = obj.get("family") or obj.get("scheme") or {}
+        return str(rec.get("name", ""))
+    except Exception:
+        return ""
+
+
+_CLLY = re.compile(r"^clly:(\d+)$")
+
+
+def must_include(name: str) -> bool:
+    """Files always re-proved by ``--sample``: CLLY ``clly:L`` with L <= 4 and every DFH file."""
+    m = _CLLY.match(name)
+    return bool(m and int(m.group(1)) <= 4) or name.startswith("dfh")
+
+
+def sample(paths: list[Path], n: int) -> list[Path]:
+    """Deterministic: the must-include files, plus ``n - #must`` evenly spaced ones of
+    the remaining sorted paths (``i * len // k`` for ``i < k``)."""
+    paths = sorted(paths)
+    names = {p: _name_of(p) for p in paths}
+    must = [p for p in paths if must_include(names[p])]
+    rest = [p for p in paths if p not in set(must)]
+    k = max(0, min(n - len(must), len(rest)))
+    picked = [rest[i * len(rest) // k] for i in range(k)] if k else []
+    return sorted(set(must) | set(picked))
+
+
+def _collect(dirs) -> tuple[list[Path], int]:
+    out, skipped = [], 0
+    for d in dirs:
+        root = Path(d)
+        if not root.is_dir():
+            raise CertificateFormatError(f"--all {d}: not a directory")
+        for p in sorted(root.rglob("*.json")):
+            if p.name.startswith("."):
+                continue
+            try:  # skip other JSON documents (e.g. MANIFEST.json); corrupt files are kept and reported
+                obj = json.loads(p.read_text("utf-8"))
+                if isinstance(obj, dict) and "format" in obj and obj["format"] != FORMAT:
+                    skipped += 1
+                    continue
+            except Exception:
+                pass
+            out.append(p)
+    return out, skipped
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    try:
+        args = _parser().parse_args(argv)
+    except _Usage as e:
+        print(f"subdivcert.checker: {e} (see --help)", file=sys.stderr)
+        return 2
+    except SystemExit as e:  # --help
+        return int(e.code or 0) if isinstance(e.code, int) else 0
+    if args.sample is not None and args.sample < 1:
+        print("subdivcert.checker: --sample must be >= 1", file=sys.stderr)
+        return 2
+    try:
+        found, skipped = _collect(args.all)
+    except CertificateFormatError as e:
+        print(f"subdivcert.checker: {e}", file=sys.stderr)
+        return 2
+    paths = [Path(p) for p in args.paths] + found
+    if not paths:
+        print("subdivcert.checker: no certificate files given (PATH..., --all DIR)", file=sys.stderr)
+        return 2
+    if args.sample is not None:
+        n_all = len(paths)
+        paths = sample(paths, args.sample)
+        print(f"sample: {len(paths)} of {n_all} certificate files (clly:L with L <= 4 and DFH files always included)")
+    n_ok = n_fail = n_bad = 0
+    hyps: list[str] = []
+    for p in paths:
+        try:
+            res = check_file(p)
+        except CertificateFormatError as e:
+            n_bad += 1
+            print(f"UNREADABLE {e}")
+            print(f"subdivcert.checker: {e}", file=sys.stderr)
+            continue
+        except Exception as e:  # a checker bug must not pass as a proof, nor print a traceback
+            n_fail += 1
+            print(f"FAIL {p}: checker error {type(e).__name__}: {e}")
+            continue
+        if res.ok:
+            n_ok += 1
+            print(f"OK   {p}")
+            print(f"     claim: {res.claim}")
+            for h in res.hypotheses:
+                print(f"     relies on: {h}")
+                if h not in hyps:
+                    hyps.append(h)
+            if args.verbose:
+                for c in res.checked:
+                    print(f"     re-proved: {c}")
+        else:
+            n_fail += 1
+            print(f"FAIL {p}: {'; '.join(res.reasons)}")
+            print(f"     claim: {res.claim}")
+    if skipped:
+        print(f"(skipped {skipped} JSON files that are not certificates)")
+    print(f"{n_ok} re-proved, {n_fail} not re-proved, {n_bad} unreadable")
+    return 2 if n_bad else (1 if n_fail else 0)
