@@ -42,6 +42,15 @@ def ledger_csv(claims: Iterable[Claim]) -> str:
     return csv_text(COLUMNS, [c.row() for c in cl])
 
 
+def _entry(c: Claim) -> list[str]:
+    lines = [f"- **{c.claim_id}** ({c.location}): {c.statement}", f"  - published: {c.published}", f"  - ours: {c.ours}"]
+    if c.evidence:
+        lines.append(f"  - evidence: {c.evidence}")
+    if c.certificate:
+        lines.append(f"  - certificate: `{c.certificate}`")
+    return lines
+
+
 def errata_md(claims: Iterable[Claim]) -> str:
     cl = sorted(claims, key=lambda c: (c.paper, c.claim_id))
     out = ["# Errata and improvements", "", "Written from `claims.csv` by `subdivcert reproduce`; do not edit.", ""]
@@ -55,28 +64,13 @@ def errata_md(claims: Iterable[Claim]) -> str:
         unv = [c for c in rows if c.status == "unverifiable"]
         out.append(f"## {paper}")
         out.append("")
-        out.append("### Differs from the published value")
-        out.append("")
-        if not diff:
-            out.append("None.")
-        for c in diff:
-            out += [f"- **{c.claim_id}** ({c.location}): {c.statement}", f"  - published: {c.published}", f"  - ours: {c.ours}"]
-            if c.evidence:
-                out.append(f"  - evidence: {c.evidence}")
-            if c.certificate:
-                out.append(f"  - certificate: `{c.certificate}`")
-        out.append("")
-        out.append("### Improved beyond the paper")
-        out.append("")
-        if not imp:
-            out.append("None.")
-        for c in imp:
-            out += [f"- **{c.claim_id}** ({c.location}): {c.statement}", f"  - published: {c.published}", f"  - ours: {c.ours}"]
-            if c.evidence:
-                out.append(f"  - evidence: {c.evidence}")
-            if c.certificate:
-                out.append(f"  - certificate: `{c.certificate}`")
-        out.append("")
+        for title, group in (("Differs from the published value", diff), ("Improved beyond the paper", imp)):
+            out += [f"### {title}", ""]
+            if not group:
+                out.append("None.")
+            for c in group:
+                out += _entry(c)
+            out.append("")
         if unv:
             out.append("### Not verifiable here")
             out.append("")
