@@ -84,12 +84,13 @@ class DifferenceFamily:
         c, r = Fraction(c), Fraction(r)
         if r < 0:
             raise Reject("negative radius")
-        p, q = c.numerator, c.denominator
-        pr, qr = r.numerator, r.denominator
-        self._guard(max(p.bit_length(), q.bit_length()) + qr.bit_length() + pr.bit_length() + 2, 1)
-        taps = [[qr * (q * x + p * y), q * pr * y] for x, y in zip(self.B0, self.B1)]
+        Q = lcm(c.denominator, r.denominator)
+        p, pr = c.numerator * (Q // c.denominator), r.numerator * (Q // r.denominator)
+        # b(c + r x) = (Q B0 + p B1 + x pr B1) / (D Q)
+        self._guard(max(abs(p).bit_length(), Q.bit_length(), pr.bit_length()) + 2, 1)
+        taps = [[Q * x + p * y, pr * y] for x, y in zip(self.B0, self.B1)]
         digits, L1 = kronecker.iterate(taps, self.ell)
-        return Expansion(self, c, r, digits, L1, (self.D * q * qr) ** self.ell)
+        return Expansion(self, c, r, digits, L1, (self.D * Q) ** self.ell)
 
 
 class Expansion:

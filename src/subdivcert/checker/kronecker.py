@@ -11,9 +11,10 @@ cut into ``W/8``-byte slices.
 
 Multiplying by a factor ``f(z^(2^i), s) = sum_k sum_d f_{k,d} z^(k 2^i) s^d``
 is a sum of shifted small-integer multiples of ``P``: ``O(taps * size)`` per
-step, with no Python loop over digits.  The digit bound: every digit of the
-product is at most the sum of the absolute values of all digits, which is at
-most ``(sum_{k,d} |f_{k,d}|)^l``.
+step, with no Python loop over digits.  The digit bound: with
+``A_k = sum_d |f_{k,d}|``, ``sum_d |digit_{n,d}|`` is at most the coefficient of
+``z^n`` in ``A^[l]``, and ``A^[l]_n = sum_{k = n mod 2} A_k A^[l-1]_{(n-k)/2}``
+gives ``max_n A^[l]_n <= (max(sum_{k even} A_k, sum_{k odd} A_k))^l``.
 """
 from __future__ import annotations
 
@@ -47,7 +48,8 @@ def iterate(taps: list[list[int]], ell: int) -> tuple[list[int], int]:
     assert ell >= 0 and taps
     deg = max(len(t) for t in taps) - 1
     L1 = deg * ell + 1
-    S = sum(abs(c) for t in taps for c in t)
+    A = [sum(abs(c) for c in t) for t in taps]
+    S = max(sum(A[0::2]), sum(A[1::2]))
     w = digit_bytes(S ** ell)
     W = 8 * w
     P = 1

@@ -77,7 +77,7 @@ def remainders(s: Sym, k: int) -> list[Fraction]:
 
     A linear, injective image of ``p mod (1+z)^k`` (shifting by ``z^m`` does
     not change divisibility, so the offset is ignored)."""
-    off, c = trim(s)
+    c = list(s[1])  # no trimming: callers align several symbols on one shift
     out = []
     for _ in range(k):
         c, r = synthetic_div(c)
