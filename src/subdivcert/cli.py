@@ -60,6 +60,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 _FORMATTER = argparse.RawDescriptionHelpFormatter
+_NEGATIVE_VALUE_RE = re.compile(r"^-\.?\d")
 _RATIONAL_RE = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(\s*/\s*[-+]?\d+)?\s*$")
 
 
@@ -324,12 +325,32 @@ def _executor(jobs: int, dask: str | None):
 
 def _worker_init():  # pragma: no cover - runs in the workers
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and shuts the pool down
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler (inherited by fork)
+
+
+def _quiet_executor_threads() -> None:
+    """After an abort, the pool's manager thread may report futures that the
+    interrupted ``map`` already cancelled (CPython 3.11: InvalidStateError).
+    That is expected during an abort; keep it off stderr."""
+    import threading
+    from concurrent.futures import InvalidStateError
+    from concurrent.futures.process import BrokenProcessPool
+
+    prev = threading.excepthook
+
+    def hook(a):
+        if isinstance(a.exc_value, (InvalidStateError, BrokenProcessPool)):
+            return
+        prev(a)
+
+    threading.excepthook = hook
 
 
 def _shutdown_pool(ex, wait: bool) -> None:
     if ex is None or not hasattr(ex, "shutdown"):
         return
     if not wait:
+        _quiet_executor_threads()
         term = getattr(ex, "terminate_workers", None)  # Python >= 3.14
         if term is not None:
             term()
@@ -339,7 +360,10 @@ def _shutdown_pool(ex, wait: bool) -> None:
                     p.terminate()
                 except Exception:  # pragma: no cover
                     pass
-    ex.shutdown(wait=wait, cancel_futures=True)
+    # not cancel_futures=True after a terminate: CPython 3.11's manager thread then
+    # tries to set BrokenProcessPool on a cancelled future (InvalidStateError traceback);
+    # the terminated pool fails every pending future by itself.
+    ex.shutdown(wait=wait, cancel_futures=wait)
 
 
 def _rat_or_none(x):
@@ -382,24 +406,22 @@ def cmd_range(args) -> int:
     fam = _family_arg(args)
     if args.gamma < 0:
         raise UsageError("--gamma must be >= 0")
-    try:
-        from . import tension
-    except ImportError as e:
-        print(f"subdivcert range: the tension engine (subdivcert.tension) is not available in this build: {e}", file=sys.stderr)
-        return EXIT_FAIL
     window = parse_window(args.window) if args.window else None
+    ell = 13 if args.ell is None else args.ell
+    _check_ell(ell)
     pts = fam.divisibility_points(args.gamma)
     if pts is not None:
         if not pts:
             raise UsageError(f"no {fam.param} makes (1+z)^{args.gamma + 1} divide a_{fam.param} of {fam.name}: C^{args.gamma} is impossible")
         if window is not None and not any(window[0] <= t <= window[1] for t in pts):
             raise UsageError(f"window [{window[0]}, {window[1]}] contains no admissible point: (1+z)^{args.gamma + 1} divides a_{fam.param} only at {fam.param} = {', '.join(map(str, pts))}")
-    ell = args.ell
-    if ell is None:
-        ell = 13
-    _check_ell(ell)
     b0 = fam.a0 if pts is not None else fam.difference(args.gamma)[0]
     _refuse_if_too_large(b0, ell, False)
+    try:
+        from . import tension
+    except ImportError as e:
+        print(f"subdivcert range: the tension engine (subdivcert.tension) is not available in this build: {e}", file=sys.stderr)
+        return EXIT_FAIL
     if window is None and hasattr(tension, "default_window") and pts is None:
         window = tension.default_window(fam, args.gamma, ell)
     kwargs = {"progress": (lambda m: print(m, file=sys.stderr, flush=True)) if args.progress else None}
@@ -644,7 +666,12 @@ COMMANDS = {"list": cmd_list, "analyze": cmd_analyze, "norm": cmd_norm, "range":
             "holder": cmd_holder, "reproduce": cmd_reproduce}
 
 
+_MAIN_PID = None
+
+
 def _on_sigterm(signum, frame):
+    if os.getpid() != _MAIN_PID:  # a forked worker that has not reset the handler yet: exit quietly
+        os._exit(EXIT_SIGTERM)
     raise Terminated()
 
 
@@ -661,7 +688,12 @@ def main(argv=None) -> int:
     from .schemes import SchemeError
 
     argv = list(sys.argv[1:] if argv is None else argv)
+    # a negative number or a mask like "-1/16,0,9/16,..." is a value, not an option:
+    # a leading space keeps argparse from reading it as one (parsers strip it again)
+    argv = [" " + a if _NEGATIVE_VALUE_RE.match(a) else a for a in argv]
     debug = os.environ.get("SUBDIVCERT_DEBUG") == "1"
+    global _MAIN_PID
+    _MAIN_PID = os.getpid()
     prev = None
     try:
         prev = signal.signal(signal.SIGTERM, _on_sigterm)
