@@ -80,7 +80,8 @@ FAMILY = {"name": str, "param": str, "a0": LAURENT, "a1": LAURENT}
 END = {"type": (str, None), "t_in": OPT_RAT, "t_out": OPT_RAT,
        "exact": ({"defining_poly": [str], "isolating": [OPT_RAT], "decimal": str}, None)}
 RANGE = {"schema": str, "family": FAMILY, "gamma": int, "ell": int, "window": ([RAT], None), "kind": str,
-         "components": [{"lower": END, "upper": END, "cover_size": int}], "points": [OPT_RAT],
+         "components": [{"lower": END, "upper": END, "cover_size": int}],
+         "points": [{"t": RAT, "norm": RAT, "ell": int, "inside": bool}],
          "certificate": (dict, None)}
 HOLDER = {"schema": str, "scheme": SCHEME, "param": OPT_RAT, "lower": (str, None), "upper": (str, None),
           "exact": (str, None), "details": (dict, list, str, None)}

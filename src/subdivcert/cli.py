@@ -305,14 +305,16 @@ def _executor(jobs: int, dask: str | None):
     """
     if dask:
         try:
-            from distributed import Client
-        except ImportError:
-            raise UsageError("--dask needs the optional extra: pip install 'subdivcert[dask]'") from None
+            from .tension import dask_executor
+        except ImportError as e:
+            raise UsageError(f"--dask needs subdivcert.tension and the optional extra subdivcert[dask] ({e})") from None
         try:
-            client = Client(dask, timeout=10)
+            ex = dask_executor(dask)
+        except RuntimeError as e:  # dask/distributed not installed
+            raise UsageError(str(e)) from None
         except (OSError, TimeoutError) as e:
             raise UsageError(f"cannot connect to the Dask scheduler at {dask}: {e}") from None
-        return client.get_executor(), client.close, client.close
+        return ex, ex.shutdown, ex.shutdown
     if jobs < 1:
         raise UsageError(f"--jobs must be >= 1 (got {jobs})")
     if jobs == 1:
@@ -438,7 +440,9 @@ def cmd_range(args) -> int:
         raise
     close()
     comps = list(getattr(res, "components", []) or [])
-    points = [_rat_or_none(p) for p in (getattr(res, "points", []) or [])]
+    points = [{"t": _rat_or_none(getattr(p, "t", p)), "norm": _rat_or_none(getattr(p, "norm", None)),
+               "ell": getattr(p, "ell", ell), "inside": getattr(p, "inside", None)}
+              for p in (getattr(res, "points", []) or [])]
     out = {
         "schema": SCHEMA_RANGE,
         "family": family_record(fam),
@@ -454,7 +458,7 @@ def cmd_range(args) -> int:
     if args.json:
         _out(out)
     else:
-        print(f"{fam.name}: C^{args.gamma} by N_{ell}(b_{args.gamma}({fam.param})) < 1, window {out['window']}: {res.kind}")
+        print(f"{fam.name}: C^{args.gamma} by N_{ell}(b_{args.gamma}({fam.param})) < 1, window {'[' + ', '.join(out['window']) + ']' if out['window'] else '(none: divisibility points)'}: {res.kind}")
         if len(comps) > 1:
             print(f"  {len(comps)} connected components")
         for i, c in enumerate(comps):
@@ -462,7 +466,15 @@ def cmd_range(args) -> int:
             print(f"               upper {_end_text(c.upper)}")
             print(f"               whole-interval cover: {len(getattr(c, 'cover', []) or [])} sub-intervals, each with N <= bound < 1")
         for p in points:
-            print(f"  point {fam.param} = {p}")
+            rel = "<" if p["inside"] else ">="
+            print(f"  point {fam.param} = {p['t']} (the only {fam.param} with (1+z)^{args.gamma + 1} | a): "
+                  f"N_{p['ell']}(b_{args.gamma}) = {p['norm']} {rel} 1")
+    undecided = getattr(res, "undecided", None)
+    if undecided:
+        print(f"subdivcert range: note: {len(undecided)} sub-interval(s) left undecided (not claimed either way)", file=sys.stderr)
+    if res.kind == "point" and points and not all(p["inside"] for p in points):
+        print(f"subdivcert range: no admissible point: N_{ell}(b_{args.gamma}) >= 1 at the only divisibility point(s)", file=sys.stderr)
+        return EXIT_USAGE
     if res.kind == "empty":
         print(f"subdivcert range: no admissible point: N_{ell}(b_{args.gamma}) >= 1 (or no divisibility) on the whole window (proof in the record)", file=sys.stderr)
         return EXIT_USAGE
@@ -507,8 +519,9 @@ def cmd_holder(args) -> int:
         _out(out)
         return EXIT_OK
     print(f"Hölder regularity of {s.name}:")
-    print(f"  lower bound  {out['lower']}  (certified, from norms)")
-    print(f"  upper bound  {out['upper']}  (certified, from spectral radii)")
+    dec = lambda x: "unknown" if x is None else f"{x} = {fmt_decimal(Fraction(x), 8)}"
+    print(f"  lower bound  {dec(out['lower'])}  (certified, from norms)")
+    print(f"  upper bound  {dec(out['upper'])}  (certified, from spectral radii)")
     print(f"  exact        {out['exact'] if out['exact'] is not None else 'not determined (bounds do not meet)'}")
     return EXIT_OK
 
