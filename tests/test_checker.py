@@ -336,6 +336,10 @@ def _dec_bound(x):
 
 @pytest.fixture(scope="module")
 def dfh_range():
+    return build_dfh_range()
+
+
+def build_dfh_range():
     """DFH tension, gamma = 2, l = 2, window [0, 1/32]: degenerate lower end at w = 0 (Chaikin,
     N = 1), a cover, and the exact upper end (sqrt(6) - 1)/80 (DFH §4)."""
     fam = families.dfh_tension()
