@@ -233,7 +233,7 @@ def _certified_norm(b, ell: int) -> tuple[Fraction, Optional[Fraction]]:
     if norms.iterated_length(b, ell) <= EXACT_LENGTH_LIMIT:
         v = norms.norm_exact(b, ell)
         return v, v
-    return norms.norm_enclosure(b, ell).hi, None
+    return _round_dyadic(norms.norm_enclosure(b, ell).hi, up=True, bits=64), None  # a short rational >= the proved bound
 
 
 def lower_bound(scheme: Scheme, ell_max: int = 16, gammas=None, search_ell: int = 8) -> Optional[LowerBound]:
