@@ -72,7 +72,7 @@ ANALYZE = {
     "norms": [({"gamma": int, "certified": bool, "ell": int, "norm": RAT, "norm_decimal": str},
                {"gamma": int, "certified": bool, "ell_max": int})],
 }
-NORM = {"schema": str, "scheme": SCHEME, "param": OPT_RAT, "gamma": int, "ell": int, "method": str,
+NORM = {"schema": str, "scheme": SCHEME, "param": OPT_RAT, "gamma": int, "ell": int, "method": str, "tier": str,
         "norm": OPT_RAT, "enclosure": [RAT], "lo_decimal": str, "hi_decimal": str,
         "less_than_one": (bool, None), "argmax_class": int}
 LAURENT = {"mask": [RAT], "offset": int}

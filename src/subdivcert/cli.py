@@ -40,6 +40,7 @@ SCHEMA_RANGE = "subdivcert-range/1"
 SCHEMA_HOLDER = "subdivcert-holder/1"
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+REL_WIDTH = Fraction(1, 10 ** 9)  # `norm`: a float64 enclosure wider than this (relative) is tightened
 EXIT_SIGINT, EXIT_SIGTERM = 130, 143
 
 
@@ -238,6 +239,7 @@ def cmd_norm(args) -> int:
     s = _scheme_arg(args)
     b = s.difference(args.gamma)
     _refuse_if_too_large(b, args.ell, args.exact)
+    tier = "exact"
     if args.exact:
         j, v = norms.argmax_class_exact(b, args.ell)
         lo = hi = v
@@ -245,6 +247,12 @@ def cmd_norm(args) -> int:
         ltone = v < 1
     else:
         enc = norms.norm_enclosure(b, args.ell)
+        tier = "float64"
+        if enc.hi - enc.lo > REL_WIDTH * max(enc.hi, Fraction(1, 10 ** 300)) and hasattr(norms, "norm_enclosure_fixed"):
+            # float64's proved bound is too wide (cancellation): the fixed-point tier, intersected
+            f = norms.norm_enclosure_fixed(b, args.ell)
+            enc = norms.Enclosure(max(enc.lo, f.lo), min(enc.hi, f.hi), f.argmax)
+            tier = "fixed-point"
         lo, hi, j, method, value = enc.lo, enc.hi, enc.argmax, "enclosure", None
         ltone = enc.less_than_one()
     out = {
@@ -254,6 +262,7 @@ def cmd_norm(args) -> int:
         "gamma": args.gamma,
         "ell": args.ell,
         "method": method,
+        "tier": tier,
         "norm": None if value is None else fmt_rational(value),
         # outward-rounded to 17 significant digits: still a proved enclosure, and short
         "enclosure": [fmt_rational(Fraction(fmt_decimal(lo, 17, "down"))), fmt_rational(Fraction(fmt_decimal(hi, 17, "up")))],
@@ -269,7 +278,7 @@ def cmd_norm(args) -> int:
     if value is not None:
         print(f"{name} = {value} = {fmt_decimal(value, 15)}  (exact; maximal class j = {j} mod 2^{args.ell})")
     else:
-        print(f"{name} in [{out['lo_decimal']}, {out['hi_decimal']}]  (certified enclosure; use --exact for the rational)")
+        print(f"{name} in [{out['lo_decimal']}, {out['hi_decimal']}]  (certified enclosure, {tier} tier; use --exact for the rational)")
     verdict = {True: "< 1: C^%d certified" % args.gamma, False: ">= 1: not certified at this ell", None: "undecided by the enclosure (unknown); rerun with --exact"}[ltone]
     print(f"N {verdict}")
     return EXIT_OK
