@@ -180,7 +180,7 @@ def test_checker_reproves_C2_cover_l12():
     r = tension.certify_range(dfh_tension(), 2, 12, (Fraction(0), Fraction(1, 32)))
     c = r.components[0]
     assert c.lower.t_in < Fraction(18, 1000) and c.upper.t_in > Fraction(1, 48)
-    assert core.check_certificate(r.record()).ok
+    assert core.check_certificate(P.with_degenerate_lower_end(r.record(), Fraction(0))).ok
 
 
 @pytest.mark.slow
@@ -194,3 +194,20 @@ def test_produce(tmp_path):
     for rel in ctx.written:
         if rel.endswith(".csv") and rel.startswith("dfh2005_"):
             assert rel[:-4] + ".tex" in ctx.written
+
+
+def test_checker_reproves_l2_range_with_degenerate_end():
+    """(0, (sqrt 6 - 1)/80) at l = 2: the tension cover plus the contract's degenerate end at w = 0."""
+    core = pytest.importorskip("subdivcert.checker.core")
+    tension = pytest.importorskip("subdivcert.tension")
+    r = tension.certify_range(dfh_tension(), 2, 2, (Fraction(0), Fraction(1, 32)))
+    rec = P.with_degenerate_lower_end(r.record(), Fraction(0))
+    assert rec["components"][0]["lower"]["type"] == "degenerate"
+    assert core.check_certificate(rec).ok
+
+
+def test_eq1_lower_bound_reaches_published_with_l21():
+    """§3 "at least 2.67": needs l = 21 (certified float enclosure); l <= 16 gives 2.6357."""
+    from subdivcert.holder import lower_bound
+    lb = lower_bound(dfh_four_point(), ell_max=P.EQ1_ELL_EXT, gammas=[2])
+    assert lb.value >= Fraction(267, 100) and lb.ell == 21

@@ -374,8 +374,19 @@ class UpperBound:
     boundary: bool
     lam_exact: Optional[Fraction] = None  # when lambda is rational
 
+    @property
+    def closed_form(self) -> Optional[str]:
+        """The exact real number behind ``value`` when lambda is rational: ``gamma - log2|lambda|/|w|``."""
+        if self.boundary:
+            return str(self.gamma + 1)
+        if self.lam_exact is None:
+            return None
+        m = len(self.word)
+        return f"{self.gamma} - log2({abs(self.lam_exact)})" + (f"/{m}" if m > 1 else "")
+
     def record(self) -> dict:
         return {"value": fmt_rational(self.value), "value_decimal": fmt_decimal(self.value, 6, "up"), "gamma": self.gamma,
+                "closed_form": self.closed_form,
                 "word": "".join(map(str, self.word)), "word_length": len(self.word),
                 "lambda_abs_lower": fmt_rational(self.lam_abs_lower), "lambda_estimate": str(self.lam_estimate),
                 "lambda_exact": None if self.lam_exact is None else fmt_rational(self.lam_exact),
@@ -449,7 +460,22 @@ def _certify_word(tr: Transition, w: tuple, inj_level: int) -> Optional[UpperBou
     est = complex(float(r.real.mid()), float(r.imag.mid()))
     if lam_lo > thr:
         beta = _rational_above_log_ratio(lam_lo, m)
-        return UpperBound(tr.gamma + beta, tr.gamma, w, lam_lo, est, [int(c) for c in cp.coeffs()], inj_level, False)
+        return UpperBound(tr.gamma + beta, tr.gamma, w, lam_lo, est, [int(c) for c in cp.coeffs()], inj_level, False,
+                          _rational_root_in(cp, r))
+    return None
+
+
+def _rational_root_in(cp: "flint.fmpz_poly", r) -> Optional[Fraction]:
+    """The rational root of ``cp`` inside the (isolating) ball ``r``, if there is one (exact: linear factors)."""
+    if not r.imag.is_zero():
+        return None
+    _c, facs = cp.factor()
+    for f, _e in facs:
+        if f.degree() == 1:
+            c = f.coeffs()
+            root = Fraction(-int(c[0]), int(c[1]))
+            if r.real.contains(flint.fmpq(root.numerator, root.denominator)):
+                return root
     return None
 
 

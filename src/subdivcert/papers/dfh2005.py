@@ -43,7 +43,7 @@ import sympy
 from ..approximation import convergence_study
 from ..certificates import FORMAT, csv_text, family_record, fmt_decimal, fmt_rational, latex_table, scheme_record
 from ..families import chaikin, dfh_2n_point, dfh_four_point, dfh_tension, lagrange_weights
-from ..holder import holder_bounds
+from ..holder import holder_bounds, lower_bound
 from ..laurent import Laurent, to_fraction
 from ..ledger import Claim
 from .. import norms
@@ -105,7 +105,8 @@ PUB_TABLE = {  # p. 6: w -> (phi(-1/2), phi(1/2), phi(3/2), phi(5/2), T)
 #: §5, p. 7: R_H for n = 1..10 ("lower bounds for the Hölder regularity")
 PUB_RH = {1: "1", 2: "2.67", 3: "3.51", 4: "4.11", 5: "4.56", 6: "5.27", 7: "5.62", 8: "6.17", 9: "6.49", 10: "7.15"}
 
-HALF_ULP6 = Fraction(1, 2 * 10 ** 6)  # printed to 6 decimals: a correctly rounded value is within 1/2 unit
+HALF_ULP6 = Fraction(1, 2 * 10 ** 6)
+EQ1_ELL_EXT = 21  # l for the extended eq. (1) lower bound (8.4M coefficients, ~3 s, ~350 MB)  # printed to 6 decimals: a correctly rounded value is within 1/2 unit
 
 
 # ---------------------------------------------------------------- small helpers
@@ -349,19 +350,20 @@ def _decimal_digits_common(lo: Fraction, hi: Fraction, digits: int) -> Optional[
 def produce(ctx) -> list[Claim]:
     claims: list[Claim] = []
     add = claims.append
+    shared: dict = {}
     ctx.progress("[dfh2005] §2-3")
-    _sec23(ctx, add)
+    _sec23(ctx, add, shared)
     ctx.progress("[dfh2005] §4 norms")
     _sec4(ctx, add)
     ctx.progress("[dfh2005] §4 tightness")
     _tightness(ctx, add)
     ctx.progress("[dfh2005] §5")
-    _sec5(ctx, add)
+    _sec5(ctx, add, shared)
     return claims
 
 
 # ---------------------------------------------------------------- §2-3
-def _sec23(ctx, add):
+def _sec23(ctx, add, shared):
     s = dfh_four_point()
     a_sym = _sym(s.symbol)
     # eq. (1)-(2)
@@ -441,23 +443,32 @@ def _sec23(ctx, add):
               "reproduced" if abs(fo - 4) < 0.05 else "differs", "dfh2005_convergence.csv"))
     # Hölder of eq. (1)
     hb = holder_bounds(s)
+    ext = lower_bound(s, ell_max=EQ1_ELL_EXT, gammas=[2])  # beyond the l <= 16 of the §5 table: b is short
     ctx.write_json("certificates/dfh2005/holder_eq1_lower.json",
                    _smooth_or_bound_cert(s, hb.lower, f"DFH eq. (1) Hölder lower bound {hb.lower.value}"))
-    ctx.write_text("dfh2005_holder_eq1.json", _json(hb.record()))
+    rec = hb.record()
+    rec["lower_extended"] = ext.record() if ext is not None else None
+    ctx.write_text("dfh2005_holder_eq1.json", _json(rec))
     lo, hi = hb.lower.value, hb.upper.value
+    best_lo = max(lo, ext.value) if ext is not None else lo
+    shared["eq1_ext"] = ext
     pub = Fraction(PUB_HOLDER_EQ1)
-    if lo >= pub:
+    if best_lo >= pub:
         status = "reproduced"
     elif hi < pub:
         status = "differs"
     else:
         status = "unverifiable"
     add(Claim(PAPER, "holder-eq1", "§3, after Thm 1", "Hölder regularity of eq. (1) is at least 2.67", "at least 2.67",
-              f"certified {fmt_decimal(lo, 5, 'down')} <= alpha <= {fmt_decimal(hi, 5, 'up')} (lower: gamma={hb.lower.gamma}, l={hb.lower.ell}; "
-              f"upper: word {''.join(map(str, hb.upper.word))}, |lambda| >= {fmt_decimal(hb.upper.lam_abs_lower, 8, 'down')})",
+              f"certified {fmt_decimal(best_lo, 5, 'down')} <= alpha <= {fmt_decimal(hi, 5, 'up')}; upper = {hb.upper.closed_form} "
+              f"(word {''.join(map(str, hb.upper.word))}, exact eigenvalue {hb.upper.lam_exact}); with l <= 16 the lower bound is "
+              f"{fmt_decimal(lo, 5, 'down')} (gamma={hb.lower.gamma}, l={hb.lower.ell})",
               status, "dfh2005_holder_eq1.json",
-              "our norm bound with l <= 16 stays below 2.67 and our spectral upper bound is above it: the claim is consistent "
-              "with our certified interval but not proved by it"))
+              (f"the printed lower bound needs l = {ext.ell}: N_{ext.ell}(b_2) <= {fmt_decimal(ext.norm_bound, 10, 'up')} "
+               f"(certified float enclosure, norms.norm_enclosure; {norms.iterated_length(s.difference(2), ext.ell)} coefficients) gives "
+               f"alpha >= {fmt_decimal(ext.value, 5, 'down')}; the upper bound 2 - log2(9/16) = 6 - 2 log2 3 = 2.83007... "
+               f"is the spectral radius 9/16 of one transition matrix; we do not prove that it is the joint spectral radius, "
+               f"so the exact value stays open") if ext is not None else "no extended bound"))
     rows = [["eq1", "even " + " ".join(map(str, ev)) + "; odd " + " ".join(map(str, od))],
             ["symbol", str(a_sym)], ["symbol_printed_is_mirror", str(printed_is_mirror)], ["factorisation", str(_sym(b_ours))],
             ["N1", str(n1)], ["N2", str(n2)], ["b2", " ".join(str(int(x)) for x in ours_list)], ["support", str(s.support)],
@@ -581,6 +592,30 @@ def _sec4(ctx, add):
     _write_table(ctx, "dfh2005_sec4", ["item", "value"], rows, "DFH 2005 §4: the tension family (exact).")
 
 
+def with_degenerate_lower_end(rec: dict, t0: Fraction) -> dict:
+    """Replace the lower end of the first range component by the contract's ``degenerate`` end at ``t0``.
+
+    The tension engine stops its cover at a tiny ``t_in > t0`` (here ``N_l(b_2(0)) = 1``:
+    Chaikin is exactly on the boundary).  The one-sided argument of the
+    certificate contract (``docs/certificates.md``, END type ``degenerate``)
+    closes the gap ``(t0, t_in]``: ``N_l(t0) = 1`` exactly and the deciding
+    class sums decrease to first order.  We only assemble it; the checker
+    re-proves it (tests/test_dfh2005.py).
+    """
+    if rec.get("kind") != "range" or not rec.get("components"):
+        return rec
+    rec = dict(rec)
+    comps = [dict(c) for c in rec["components"]]
+    c0 = comps[0]
+    lo0 = Fraction(c0["cover"][0][0])
+    if Fraction(rec["window"][0]) == t0 and lo0 > t0:
+        c0["lower"] = {"type": "degenerate", "t0": fmt_rational(t0), "r": fmt_rational(lo0 - t0), "side": "right"}
+        comps[0] = c0
+        rec["components"] = comps
+        rec["claim"] = rec["claim"] + f" (open at {t0}: degenerate end)"
+    return rec
+
+
 def _c2_range(ctx, add, fam, rows, end2):
     """The claim "C^2 for w in (0, 1/48], by l up to 12" for every w of the interval."""
     wq = Fraction(1, 48)
@@ -611,7 +646,7 @@ def _c2_range(ctx, add, fam, rows, end2):
     for ell in range(2, 14):
         r = tension.certify_range(fam, 2, ell, window)
         res[ell] = r
-        rec = r.record()
+        rec = with_degenerate_lower_end(r.record(), Fraction(0))
         ctx.write_json(_cert_path(f"tension_C2_l{ell}"), rec)
         comps = r.components
         if len(comps) != 1:
@@ -646,8 +681,9 @@ def _c2_range(ctx, add, fam, rows, end2):
     covering = [ell for ell in sorted(ups) if ell <= 12 and ups[ell][0] < e2f and ups[ell][1] >= wq]
     nested = all(ups[a][1] <= ups[b][1] for a, b in zip(sorted(ups), sorted(ups)[1:]))
     add(Claim(PAPER, "C2-range", "§4", "C^2 for every w in (0, 1/48], by l up to 12", "(0, 1/48], l <= 12",
-              (f"proved: (0, (sqrt 6-1)/80) by l = 2 (exact analysis) and [{fmt_decimal(ups[covering[0]][0], 3)}, {fmt_decimal(ups[covering[0]][1], 12, 'down')}] "
-               f"by l = {covering[0]} (cover certificate); the ranges are nested in l: {nested}") if covering else "not covered",
+              (f"proved: (0, {fmt_decimal(ups[covering[0]][1], 12, 'down')}] by l = {covering[0]} alone (cover certificate from "
+               f"{fmt_decimal(ups[covering[0]][0], 3)} with a degenerate end at 0: N_l(b_2(0)) = 1 and the class sums decrease); "
+               f"independently (0, (sqrt 6-1)/80) by l = 2 (exact analysis and certificate); the ranges are nested in l: {nested}") if covering else "not covered",
               "reproduced" if covering and covering[0] == 12 else ("improved" if covering else "differs"),
               _cert_path(f"tension_C2_l{covering[0]}") if covering else "dfh2005_c2_range.csv",
               "whole-interval proof: rigorous Taylor/ball bounds of N_l on every cover interval (checker re-proves); near w -> 0 the exact l = 2 analysis"))
@@ -946,7 +982,7 @@ def _sec5_task(n: int) -> dict:
     return {"n": n, "scheme": s, "mask_ok": mask_ok, "rd": rd, "tau": tau, "support": s.support, "study": st, "holder": hb}
 
 
-def _sec5(ctx, add):
+def _sec5(ctx, add, shared=None):
     results = ctx.map(_sec5_task, list(range(1, 11)))
     rows, hrows, tex, conv = [], [], [], []
     for r in results:
@@ -973,7 +1009,10 @@ def _sec5(ctx, add):
             ex_val = Fraction(hb.exact) if "log" not in hb.exact else None
         else:
             ex_val = None
-        if ex_val is not None and ex_val != pv:
+        ext = (shared or {}).get("eq1_ext") if n == 2 else None
+        if ext is not None and ext.value >= pv:
+            status = "reproduced"
+        elif ex_val is not None and ex_val != pv:
             status = "improved" if ex_val > pv else "differs"
         elif lo.value >= pv - half:
             status = "reproduced" if lo.value <= pv + half else "improved"
@@ -984,8 +1023,11 @@ def _sec5(ctx, add):
         certname = f"holder_2n_n{n}_lower"
         ctx.write_json(_cert_path(certname), _smooth_or_bound_cert(s, lo, f"DFH {2 * n}-point Hölder lower bound {lo.value}"))
         ours = (f"[{fmt_decimal(lo.value, 4 + len(str(int(lo.value))), 'down')}, {fmt_decimal(up.value, 4 + len(str(int(up.value))), 'up') if up else '?'}]"
-                + (f", exact {hb.exact}" if hb.exact else ""))
-        ev = {"reproduced": "our certified lower bound rounds to the printed value (tolerance: half a unit in the 2nd decimal)",
+                + (f", exact {hb.exact}" if hb.exact else "")
+                + (f"; lower {fmt_decimal(ext.value, 5, 'down')} with l = {ext.ell}" if ext is not None else ""))
+        ev = {"reproduced": ("our certified lower bound rounds to the printed value (tolerance: half a unit in the 2nd decimal)" if ext is None else
+                             f"with l <= 16 our lower bound is {fmt_decimal(lo.value, 5, 'down')} < {pub}; with l = {ext.ell} (see holder-eq1) "
+                             f"alpha >= {fmt_decimal(ext.value, 5, 'down')} >= {pub}"),
               "improved": "our certified lower bound is larger than the printed one" + (f" (exact value {hb.exact}: the printed 1 is a valid but weak lower bound; "
                                                                                        "the quadratic B-spline is C^1 with Lipschitz derivative)" if hb.exact else ""),
               "unverifiable": "printed value lies strictly inside our certified interval [lower, upper]: consistent, not proved by norms with l <= 16",
@@ -1001,12 +1043,12 @@ def _sec5(ctx, add):
         rows.append([n, s.support[0], s.support[1], r["rd"], str(r["tau"]), r["mask_ok"], f"{fo:.4f}", k, exact_class])
         hrows.append([n, pub, fmt_rational(lo.value), fmt_decimal(lo.value, 6, "down"), lo.gamma, lo.ell, fmt_rational(lo.norm_bound),
                       fmt_rational(up.value) if up else "", fmt_decimal(up.value, 6, "up") if up else "", "".join(map(str, up.word)) if up else "",
-                      hb.exact or "", status])
+                      hb.exact or "", (up.closed_form or "") if up else "", status])
         tex.append([n, pub, fmt_decimal(lo.value, 6, "down"), fmt_decimal(up.value, 6, "up") if up else "?", hb.exact or "", f"C^{k}"])
     _write_table(ctx, "dfh2005_sec5", ["n", "support_lo", "support_hi", "reproduction_degree", "tau", "mask_is_lagrange", "fitted_order_estimate", "C_k", "not_C_k+1"],
                  rows, "DFH §5: the 2n-point schemes (exact properties; fitted order is an estimate).")
     _write_table(ctx, "dfh2005_holder", ["n", "published_RH", "lower", "lower_decimal", "lower_gamma", "lower_ell", "lower_norm_bound",
-                                         "upper", "upper_decimal", "upper_word", "exact", "status"], hrows,
+                                         "upper", "upper_decimal", "upper_word", "exact", "upper_closed_form", "status"], hrows,
                  "DFH §5: Hölder regularity of the 2n-point schemes, certified lower/upper bounds vs the published R_H.",
                  tex_header=["n", "published", "lower (certified)", "upper (certified)", "exact", "class"], tex_rows=tex)
     ctx.write_text("dfh2005_sec5_convergence.csv", csv_text(results[0]["study"].csv_header, conv))
