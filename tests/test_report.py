@@ -52,36 +52,36 @@ def test_report_compiles_with_committed_generated(tmp_path, capsys):
             assert t.name in inputs
 
 
-def test_report_compiles_without_generated(tmp_path, capsys):
+def _build_from(tmp_path, capsys, files: dict[str, str]):
+    """Build the report (one pdflatex pass) from a fresh generated/ holding ``files``."""
     gen = tmp_path / "gen"
     gen.mkdir()
+    for name, text in files.items():
+        (gen / name).write_text(text)
     pdf = tmp_path / "b" / "report.pdf"
     rc = report.main([str(pdf), "--generated", str(gen), "--proofs", str(PROOFS), "--runs", "1"])
-    assert rc == 0, capsys.readouterr().err
+    return rc, capsys.readouterr().err, pdf
+
+
+def test_report_compiles_without_generated(tmp_path, capsys):
+    rc, err, pdf = _build_from(tmp_path, capsys, {})
+    assert rc == 0, err
     _pdf_ok(pdf)
 
 
 def test_hostile_ledger_text_compiles(tmp_path, capsys):
-    gen = tmp_path / "gen"
-    gen.mkdir()
     nasty = r"50% of $x_1$ & #2 {a} \alpha ~ ^ γ ≤ ω ∈ ‖b‖ ∞ — “q” – ☃ é"
     rows = [["DFH2005", "N2", "§3, proof", nasty, "117/128", nasty, "reproduced", "certificates/x_y.json", nasty],
             ["CLLY2006", "t4-L20-C9", "Table 4", "an interval", "[.00000025, .00000031]", "(2.5e-7, 3.1e-7)", "differs", "", "N_13 = 1.0001"],
             ["DFH2005", "weird id {x}", "§4", "unsafe id is only listed", "", "", "unverifiable", "", "why"]]
-    (gen / "claims.csv").write_text(csv_text(COLUMNS, rows))
-    pdf = tmp_path / "b" / "report.pdf"
-    rc = report.main([str(pdf), "--generated", str(gen), "--proofs", str(PROOFS), "--runs", "1"])
-    assert rc == 0, capsys.readouterr().err
+    rc, err, pdf = _build_from(tmp_path, capsys, {"claims.csv": csv_text(COLUMNS, rows)})
+    assert rc == 0, err
     _pdf_ok(pdf)
 
 
 def test_latex_error_is_reported(tmp_path, capsys):
-    gen = tmp_path / "gen"
-    gen.mkdir()
-    (gen / "dfh2005_broken.tex").write_text("\\begin{tabular}{ll}\n\\undefinedmacro & x \\\\\n\\end{tabular}\n")
-    pdf = tmp_path / "b" / "report.pdf"
-    rc = report.main([str(pdf), "--generated", str(gen), "--proofs", str(PROOFS), "--runs", "1"])
-    err = capsys.readouterr().err
+    broken = "\\begin{tabular}{ll}\n\\undefinedmacro & x \\\\\n\\end{tabular}\n"
+    rc, err, _ = _build_from(tmp_path, capsys, {"dfh2005_broken.tex": broken})
     assert rc != 0
     lines = [l for l in err.splitlines() if l.strip()]
     assert len(lines) == 1 and "Undefined control sequence" in lines[0]
