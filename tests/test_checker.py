@@ -543,3 +543,45 @@ def test_checker_reproves_tension_output_clly_ell13(L, gamma):
     rec = t.certify_range(families.clly(L), gamma, 13).record()
     r = check_certificate(json.loads(json_text(rec)))
     assert r.ok, r.reasons
+
+
+# ------------------------------------------------------------------ the speed-ups keep the verdicts
+def _dfam(L, gamma, ell):
+    from subdivcert.checker.expansion import DifferenceFamily
+
+    b0, b1 = families.clly(L).difference(gamma)
+    return DifferenceFamily((b0.offset, b0.coeffs()), (b1.offset, b1.coeffs()), ell)
+
+
+@pytest.mark.parametrize("L,gamma,ell", [(3, 1, 5), (4, 2, 6), (6, 3, 4)])
+def test_one_class_equals_the_full_product(L, gamma, ell):
+    from subdivcert.checker.expansion import class_rows
+
+    fam = _dfam(L, gamma, ell)
+    c, r = F(1, 37), F(1, 1000)
+    E = fam.expand(c, r)
+    for j in range(fam.M):
+        rows, scale = class_rows(fam, j, c, r)
+        assert scale == E.scale
+        ref = {fam.lowest + i: E.coeff(i) for i in E.indices_of_class(j)}
+        assert {n: v for n, v in ref.items() if any(v)} == {n: v for n, v in rows.items() if any(v)}
+    # and the full product at a point agrees with the core's exact class sums
+    t = F(3, 100)
+    assert fam.class_sums_at(t) == norms.class_sums_exact(families.clly(L).at(t).difference(gamma), ell)
+
+
+from hypothesis import given, strategies as st  # noqa: E402
+
+
+@given(st.integers(-60, 60), st.integers(1, 40), st.integers(0, 40), st.integers(0, 40))
+def test_taylor_bounds_are_monotone_under_inclusion(a, w, p, q):
+    """The lemma of subdivcert.checker.cover: for I' inside I, T_j(I') <= T_j(I) and L_j(I') >= L_j(I)."""
+    from subdivcert.checker.expansion import class_lower, class_upper
+
+    fam = _dfam(3, 1, 4)
+    lo, hi = F(a, 100), F(a + w, 100)
+    lo2 = lo + (hi - lo) * F(min(p, q), 40)
+    hi2 = lo + (hi - lo) * F(max(p, q), 40)
+    for j in range(fam.M):
+        assert class_upper(fam, j, lo2, hi2) <= class_upper(fam, j, lo, hi)
+        assert class_lower(fam, j, lo2, hi2) >= class_lower(fam, j, lo, hi)

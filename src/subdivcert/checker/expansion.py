@@ -139,3 +139,59 @@ class Expansion:
         for r0 in range(min(M, fam.nz)):
             out[fam.class_of_position(r0)] = Fraction(acc[r0], self.scale)
         return out
+
+
+# ------------------------------------------------------------------ one class at a time
+def class_rows(fam: DifferenceFamily, j: int, c: Fraction, r: Fraction) -> tuple[dict[int, list[int]], int]:
+    """Class ``j`` only: ``{exponent n: [D_{n,0}, ..., D_{n,l}]}`` and ``scale``, the same
+    numbers as :meth:`DifferenceFamily.expand` gives for that class (tested).
+
+    Recursion ``b^[l](z) = b^[l-1](z) b(z^(2^(l-1)))``: a coefficient of class
+    ``j mod 2^l`` at level l is ``sum_k f_k c^{l-1}_{n - 2^(l-1) e_k}`` with
+    ``c^{l-1}`` of class ``j mod 2^(l-1)``, so one class needs only one class of
+    the level below (``f_k = U_k + x V_k``, ``e_k`` the tap exponents).
+    """
+    c, r = Fraction(c), Fraction(r)
+    Q = lcm(c.denominator, r.denominator)
+    p, pr = c.numerator * (Q // c.denominator), r.numerator * (Q // r.denominator)
+    taps = [(fam.offset + k, Q * x + p * y, pr * y) for k, (x, y) in enumerate(zip(fam.B0, fam.B1))]
+    taps = [t for t in taps if t[1] or t[2]]
+    L1 = fam.ell + 1
+    cur: dict[int, list[int]] = {}
+    for e, u, v in taps:
+        if (e - j) % 2 == 0:
+            cur[e] = [u, v] + [0] * (L1 - 2)
+    for lev in range(2, fam.ell + 1):
+        half, mod = 1 << (lev - 1), 1 << lev
+        jl = j % mod
+        new: dict[int, list[int]] = {}
+        for m, row in cur.items():
+            for e, u, v in taps:
+                n = m + half * e
+                if (n - jl) % mod:
+                    continue
+                acc = new.get(n)
+                if acc is None:
+                    acc = new[n] = [0] * L1
+                if u:
+                    for d in range(lev):
+                        if row[d]:
+                            acc[d] += u * row[d]
+                if v:
+                    for d in range(lev):
+                        if row[d]:
+                            acc[d + 1] += v * row[d]
+        cur = new
+    return cur, (fam.D * Q) ** fam.ell
+
+
+def class_upper(fam: DifferenceFamily, j: int, lo: Fraction, hi: Fraction) -> Fraction:
+    """Taylor upper bound of the class-j sum on ``[lo, hi]`` (one class of the contract's bound)."""
+    rows, scale = class_rows(fam, j, (lo + hi) / 2, (hi - lo) / 2)
+    return Fraction(sum(sum(map(abs, row)) for row in rows.values()), scale)
+
+
+def class_lower(fam: DifferenceFamily, j: int, lo: Fraction, hi: Fraction) -> Fraction:
+    """``sum_{n in j} max(0, |D_{n,0}| - sum_{k>=1} |D_{n,k}|) / scale`` on ``[lo, hi]``."""
+    rows, scale = class_rows(fam, j, (lo + hi) / 2, (hi - lo) / 2)
+    return Fraction(sum(max(0, abs(row[0]) - sum(map(abs, row[1:]))) for row in rows.values()), scale)

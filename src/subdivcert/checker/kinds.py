@@ -12,6 +12,7 @@ from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 
 from . import parse, symbol, tpoly
+from .cover import CoverVerifier
 from .expansion import DifferenceFamily, Expansion
 from .result import CertificateFormatError, CheckResult, Reject
 
@@ -23,6 +24,8 @@ H_DYN = ("Dyn 1992 Thm 3.4 / Dyn-Levin 2002 Cor. 4.11: if a(1) = 2, (1+z)^(gamma
          "N_l(b_gamma) < 1 for some l >= 1, b_gamma = 2^gamma a/(1+z)^(gamma+1), then S_a is C^gamma")
 H_TAYLOR = ("triangle inequality for polynomials in t (exact): with t = c + r x, |x| <= 1, "
             "|sum_k d_k x^k| <= sum_k |d_k| and >= |d_0| - sum_{k>=1} |d_k|")
+H_MONO = ("monotonicity of the Taylor bound under inclusion of intervals (proved in subdivcert.checker.cover; "
+          "used only to skip recomputing classes already bounded on an enclosing interval)")
 H_CONT = "N_l(b_gamma(t)) is continuous in t (each coefficient of b_gamma(t)^[l] is a polynomial in t)"
 H_STURM = ("Sturm's theorem (Sturm 1829; Basu-Pollack-Roy Thm 2.50): sign variations of the Sturm sequence "
            "of a square-free polynomial count its distinct real roots in (a, b]")
@@ -213,15 +216,16 @@ def _cover_bound(fam: DifferenceFamily, lo, hi) -> Fraction:
     return max(fam.expand((lo + hi) / 2, (hi - lo) / 2).upper_class_sums())
 
 
-def _check_outside(fam, outside, window, out, prm):
+def _check_outside(ver: CoverVerifier, outside, window, out, prm):
     for i, (lo, hi, lb) in enumerate(outside):
         if not lb >= 1:
             raise Reject(f"outside[{i}]: lower bound {lb} is not >= 1")
         if window is not None and not (window[0] <= lo and hi <= window[1]):
             raise Reject(f"outside[{i}] = [{lo}, {hi}] is not inside the window")
-        got = max(fam.expand((lo + hi) / 2, (hi - lo) / 2).lower_class_sums())
-        if not got >= lb:
-            raise Reject(f"outside[{i}] = [{lo}, {hi}]: the Taylor lower bound {_dec(got)} is below the claimed {lb}")
+    i = ver.verify_outside_all(outside)
+    if i is not None:
+        lo, hi, lb = outside[i]
+        raise Reject(f"outside[{i}] = [{lo}, {hi}]: no class has Taylor lower bound >= the claimed {lb}")
     if outside:
         out.checked.append(f"{len(outside)} outside intervals: N_l >= lbound >= 1 on each (Taylor lower bound)")
 
@@ -354,7 +358,7 @@ def _check_exact(fam: DifferenceFamily, ex, t_in, t_out, which, out, prm) -> str
     return f"the root of a degree-{deg} polynomial in [{_dec(iso[0], 15)}, {_dec(iso[1], 15)}] ({ex['decimal']})"
 
 
-def _check_end(fam, end, which, t_edge, window, out, prm, ell):
+def _check_end(fam, ver, end, which, t_edge, window, out, prm, ell):
     """One END of a component; returns ``(outer point, description)``."""
     if not isinstance(end, dict):
         raise CertificateFormatError(f"{which}: expected an object")
@@ -382,10 +386,14 @@ def _check_end(fam, end, which, t_edge, window, out, prm, ell):
             raise Reject(f"{which}: t_out = {t_out} is outside the window")
         if abs(t_out - t_in) > Fraction(1, 10 ** 12) * max(Fraction(1), abs(t_in)):
             raise Reject(f"{which}: bracket width {_dec(abs(t_out - t_in), 3)} exceeds 1e-12 max(1, |t|)")
-        Nout = fam.norm_at(t_out)
-        if not Nout >= 1:
+        cands = []
+        ex = end.get("exact")
+        if isinstance(ex, dict) and isinstance(ex.get("classes"), list):
+            cands = [j for j in ex["classes"] if isinstance(j, int) and not isinstance(j, bool) and 0 <= j < fam.M]
+        okout, Nout = ver.at_least_one_at(t_out, cands)
+        if not okout:
             raise Reject(f"{which}: N_{ell} at t_out = {t_out} is {_dec(Nout)} < 1: t_out is not outside")
-        out.checked.append(f"{which} end: bracket width <= 1e-12 max(1, |t|); N_{ell}(t_out) = {_dec(Nout)} >= 1 exactly")
+        out.checked.append(f"{which} end: bracket width <= 1e-12 max(1, |t|); N_{ell}(t_out) >= {_dec(Nout)} >= 1 exactly")
         desc = f"in [{_dec(min(t_in, t_out), 15)}, {_dec(max(t_in, t_out), 15)}] (bracket)"
         if "exact" in end:
             desc = _check_exact(fam, end["exact"], t_in, t_out, which, out, prm) + " (exact)"
@@ -449,6 +457,7 @@ def check_range(obj, out):
     out.checked.append(f"(1+z)^{gamma + 1} divides a0 and a1: b_{gamma}({prm}) = b0 + {prm} b1 for every {prm}")
     _sum_rule_family(a0, a1, out)
     fam = DifferenceFamily(b0, b1, ell)
+    ver = CoverVerifier(fam)
     comps = parse.field(obj, "components")
     if not isinstance(comps, list):
         raise CertificateFormatError("components: expected a list")
@@ -468,23 +477,21 @@ def check_range(obj, out):
                 raise Reject(f"components[{ci}].cover[{k}]: bound {bd} is not < 1")
             if not (window[0] <= lo and hi <= window[1]):
                 raise Reject(f"components[{ci}].cover[{k}] = [{lo}, {hi}] is not inside the window")
-            tb = _cover_bound(fam, lo, hi)
-            if not tb <= bd:
-                raise Reject(f"components[{ci}].cover[{k}] = [{lo}, {hi}]: Taylor bound {_dec(tb, 17)} exceeds the claimed bound {bd}")
+        ver.verify_cover(cover, f"components[{ci}].cover")
         ncov += len(cover)
         out.checked.append(f"component {ci + 1}: {len(cover)} consecutive cover intervals on [{_dec(cover[0][0], 15)}, "
                            f"{_dec(cover[-1][1], 15)}], each with Taylor bound <= bound < 1")
-        lo_out, lo_desc = _check_end(fam, parse.field(comp, "lower", f"components[{ci}]"), "lower", cover[0][0], window, out, prm, ell)
-        hi_out, hi_desc = _check_end(fam, parse.field(comp, "upper", f"components[{ci}]"), "upper", cover[-1][1], window, out, prm, ell)
+        lo_out, lo_desc = _check_end(fam, ver, parse.field(comp, "lower", f"components[{ci}]"), "lower", cover[0][0], window, out, prm, ell)
+        hi_out, hi_desc = _check_end(fam, ver, parse.field(comp, "upper", f"components[{ci}]"), "upper", cover[-1][1], window, out, prm, ell)
         if prev_outer is not None and not prev_outer <= lo_out:
             raise Reject(f"components[{ci}] is not after components[{ci - 1}] (unsorted or overlapping)")
         prev_outer = hi_out
         descs.append(f"from {lo_desc} to {hi_desc}")
     outside = _triples(obj.get("outside", []), "outside")
-    _check_outside(fam, outside, window, out, prm)
+    _check_outside(ver, outside, window, out, prm)
     has_exact = any(isinstance(c, dict) and any(isinstance(c.get(w), dict) and "exact" in c[w] for w in ("lower", "upper"))
                     for c in comps)
-    out.hypotheses[:] = [H_NORM, H_DYN, H_TAYLOR, H_CONT] + ([H_STURM] if has_exact else [])
+    out.hypotheses[:] = [H_NORM, H_DYN, H_TAYLOR, H_MONO, H_CONT] + ([H_STURM] if has_exact else [])
     if not comps:
         out.claim = f"{nm}, C^{gamma} at l = {ell}: a range certificate with no component (nothing claimed inside)"
         return
@@ -512,7 +519,7 @@ def check_empty(obj, out):
         raise CertificateFormatError(f"reason: unknown {reason!r}")
     window = _window(obj)
     b0, b1 = _family_difference(a0, a1, gamma)
-    fam = DifferenceFamily(b0, b1, ell)
+    ver = CoverVerifier(DifferenceFamily(b0, b1, ell))
     outside = _triples(parse.field(obj, "outside"), "outside")
     pos = window[0]
     for lo, hi, _ in sorted(outside):
@@ -522,7 +529,7 @@ def check_empty(obj, out):
     if pos < window[1]:
         raise Reject(f"the outside intervals do not cover the window (first gap at {prm} = {pos})")
     out.checked.append(f"the outside intervals cover the window [{window[0]}, {window[1]}]")
-    _check_outside(fam, outside, window, out, prm)
+    _check_outside(ver, outside, window, out, prm)
     out.hypotheses[:] = [H_NORM, H_TAYLOR]
     out.claim = f"{nm}: N_{ell}(b_{gamma}({prm})) >= 1 for every {prm} in [{window[0]}, {window[1]}]"
 
