@@ -157,13 +157,18 @@ def _rational_above_log_ratio(lam: Fraction, m: int, s: int = DENOM) -> Fraction
     return Fraction(p, s)
 
 
-def _arb_to_fraction_lower(x) -> Fraction:
-    """An exact rational ``<=`` every point of the arb ball ``x``."""
+def arb_interval(x) -> tuple[Fraction, Fraction]:
+    """Exact rationals ``(lo, hi)`` with every point of the arb ball ``x`` in ``[lo, hi]`` (mid -+ rad, exact dyadics)."""
     man, exp = x.mid().man_exp()
     mid = Fraction(int(man)) * (Fraction(2) ** int(exp))
     rman, rexp = flint.arb(x.rad()).mid().man_exp()
     rad = Fraction(int(rman)) * (Fraction(2) ** int(rexp))
-    return mid - rad
+    return mid - rad, mid + rad
+
+
+def _arb_to_fraction_lower(x) -> Fraction:
+    """An exact rational ``<=`` every point of the arb ball ``x``."""
+    return arb_interval(x)[0]
 
 
 def _nullspace(M: "flint.fmpq_mat") -> list[list[Fraction]]:

@@ -43,7 +43,7 @@ import sympy
 from ..approximation import convergence_study
 from ..certificates import FORMAT, csv_text, family_record, fmt_decimal, fmt_rational, latex_table, scheme_record
 from ..families import chaikin, dfh_2n_point, dfh_four_point, dfh_tension, lagrange_weights
-from ..holder import holder_bounds, lower_bound
+from ..holder import arb_interval, holder_bounds, lower_bound
 from ..laurent import Laurent, to_fraction
 from ..ledger import Claim
 from .. import norms
@@ -773,31 +773,11 @@ def wstar_exact(T, window=(Fraction(0), Fraction(1, 48))) -> dict:
         if not (wlo < ilo and ihi < whi):
             continue
         crit.append({"poly": fp, "ints": ints, "isolating": (ilo, ihi)})
-    T_num, T_den = sympy.fraction(sympy.together(T))
-    Tn = [int(c) if c.is_integer else None for c in reversed(sympy.Poly(sympy.expand(T_num), W).all_coeffs())]
-    Td = [int(c) if c.is_integer else None for c in reversed(sympy.Poly(sympy.expand(T_den), W).all_coeffs())]
-    assert None not in Tn and None not in Td
-
-    def T_ball(lo: Fraction, hi: Fraction):
-        old = flint.ctx.prec
-        flint.ctx.prec = 300
-        try:
-            x = flint.arb(flint.fmpq(lo.numerator, lo.denominator)).union(flint.arb(flint.fmpq(hi.numerator, hi.denominator)))
-            n = flint.arb(0)
-            for c in reversed(Tn):
-                n = n * x + c
-            d = flint.arb(0)
-            for c in reversed(Td):
-                d = d * x + c
-            return n / d
-        finally:
-            flint.ctx.prec = old
-
     ends = {str(wlo): sympy.Rational(T.subs(W, sympy.Rational(wlo.numerator, wlo.denominator))),
             str(whi): sympy.Rational(T.subs(W, sympy.Rational(whi.numerator, whi.denominator)))}
     best = None
     for c in crit:
-        tb = T_ball(*c["isolating"])
+        tb = _enclose(T, *c["isolating"])
         c["T_ball"] = tb
         if best is None or tb.upper() < best["T_ball"].lower():
             best = c
@@ -813,12 +793,10 @@ def wstar_exact(T, window=(Fraction(0), Fraction(1, 48))) -> dict:
 
 
 def _arb_ball(x) -> tuple[Fraction, Fraction]:
-    man, exp = x.mid().man_exp()
-    mid = Fraction(int(man)) * Fraction(2) ** int(exp)
-    rman, rexp = flint.arb(x.rad()).mid().man_exp()
-    rad = Fraction(int(rman)) * Fraction(2) ** int(rexp)
-    rad = rad * 2 + Fraction(1, 10 ** 40)
-    return mid - rad, mid + rad
+    """The arb ball widened (x2 + 1e-40): a search interval for the exact sign-change test."""
+    lo, hi = arb_interval(x)
+    rad = (hi - lo) + Fraction(1, 10 ** 40)
+    return lo - rad / 2, hi + rad / 2
 
 
 def _enclose(expr, lo: Fraction, hi: Fraction):
@@ -843,11 +821,7 @@ def _enclose(expr, lo: Fraction, hi: Fraction):
 
 
 def _ball_fraction(b) -> tuple[Fraction, Fraction]:
-    man, exp = b.mid().man_exp()
-    mid = Fraction(int(man)) * Fraction(2) ** int(exp)
-    rman, rexp = flint.arb(b.rad()).mid().man_exp()
-    rad = Fraction(int(rman)) * Fraction(2) ** int(rexp)
-    return mid - rad, mid + rad
+    return arb_interval(b)
 
 
 def _tightness(ctx, add):
