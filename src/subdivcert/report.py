@@ -127,14 +127,16 @@ def claims_tex(rows: list[dict]) -> str:
     out.append(r"\newcommand{\claimledger}[1]{\csname claimledger@#1\endcsname}")
     for p in papers:
         rs = sorted((r for r in rows if r["paper"] == p), key=lambda r: r["claim_id"])
-        body = [r"\begin{longtable}{@{}p{0.15\textwidth}p{0.27\textwidth}p{0.2\textwidth}p{0.2\textwidth}p{0.1\textwidth}@{}}",
+        col = r">{\raggedright\arraybackslash}p{%s\textwidth}"
+        body = [r"\begingroup\footnotesize\sloppy",
+                r"\begin{longtable}{@{}" + "".join(col % w for w in ("0.15", "0.27", "0.19", "0.19", "0.09")) + "@{}}",
                 r"\toprule claim (location) & statement & published & ours & status \\ \midrule \endhead",
                 r"\bottomrule \endfoot"]
         for r in rs:
             body.append(r"\texttt{%s} (%s) & %s & %s & %s & \status{%s} \\"
                         % (tex_text(r["claim_id"]), tex_text(r["location"]), tex_text(r["statement"]),
                            tex_text(r["published"]), tex_text(r["ours"]), tex_text(r["status"])))
-        body.append(r"\end{longtable}")
+        body.append(r"\end{longtable}\endgroup")
         out.append(r"\expandafter\def\csname claimledger@%s\endcsname{%%" % p)
         out += body
         out.append("}")
