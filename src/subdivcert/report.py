@@ -151,7 +151,7 @@ def tables_tex(gen: Path, prefix: str) -> str:
     if not files:
         out.append(r"\emph{No generated tables \texttt{%s} in this build.}" % tex_text(prefix + "*.tex"))
     for f in files:
-        out.append(r"\paragraph{\texttt{generated/%s}}" % tex_text(f.name))
+        out.append(r"\par\medskip\noindent\textbf{\texttt{generated/%s}}\par\nopagebreak" % tex_text(f.name))
         out.append(r"\begingroup\small\gentables\input{\gendir/%s}\endgroup" % f.name)
         out.append(r"\FloatBarrier")
     return "\n".join(out) + "\n"
