@@ -155,9 +155,11 @@ def test_2n_point_properties(n):
     pub = Fraction(P.PUB_RH[n])
     if n == 1:  # Chaikin = quadratic B-spline: exactly 2 (the printed 1 is a weak lower bound: `improved`)
         assert hb.exact == "2" and hb.lower.value == hb.upper.value == 2
-    else:  # printed value inside our certified interval (`unverifiable` rows), ours asserted
+    else:  # with l <= 16 the printed value is inside our certified interval; ours asserted
         assert hb.lower.value < pub < hb.upper.value
         assert hb.upper.value < hb.lower.gamma + 1  # the class is exactly C^gamma
+    if n == 3:  # the extended bound (l = 19) reaches the printed 3.51 to its 2 decimals (tolerance 0.005)
+        assert r["ext"].ell == 19 and r["ext"].value >= pub - Fraction(1, 200)
 
 
 def test_checker_reproves_small_certificates():

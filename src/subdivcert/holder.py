@@ -256,7 +256,8 @@ def lower_bound(scheme: Scheme, ell_max: int = 16, gammas=None, search_ell: int 
     est = {}
     for g in gl:
         b = scheme.difference(g)
-        e = _norm_estimates(b, min(search_ell, ell_max))
+        # an explicit gamma list is searched at full depth (contraction may start only beyond search_ell)
+        e = _norm_estimates(b, min(search_ell, ell_max) if gammas is None else ell_max)
         est[g] = max((g + min(1.0, -math.log2(v) / (i + 1)) for i, v in enumerate(e) if 0 < v < 1), default=None)
     cand = [g for g in gl if est[g] is not None]
     if not cand:

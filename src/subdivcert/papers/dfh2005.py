@@ -106,7 +106,8 @@ PUB_TABLE = {  # p. 6: w -> (phi(-1/2), phi(1/2), phi(3/2), phi(5/2), T)
 PUB_RH = {1: "1", 2: "2.67", 3: "3.51", 4: "4.11", 5: "4.56", 6: "5.27", 7: "5.62", 8: "6.17", 9: "6.49", 10: "7.15"}
 
 HALF_ULP6 = Fraction(1, 2 * 10 ** 6)
-EQ1_ELL_EXT = 21  # l for the extended eq. (1) lower bound (8.4M coefficients, ~3 s, ~350 MB)  # printed to 6 decimals: a correctly rounded value is within 1/2 unit
+EQ1_ELL_EXT = 21  # l for the extended eq. (1) lower bound (8.4M coefficients, ~3 s, ~350 MB)
+EXT_ELL, EXT_MAX_LENGTH = 19, 8_000_000  # extended lower bounds of the §5 table where l <= 16 leaves the printed value undecided  # printed to 6 decimals: a correctly rounded value is within 1/2 unit
 
 
 # ---------------------------------------------------------------- small helpers
@@ -953,7 +954,14 @@ def _sec5_task(n: int) -> dict:
     tau = parametrization_shift(s)
     st = convergence_study(s, "sin", ks=(2, 3, 4, 5), tau=tau, expected_order=2 * n, dps=max(60, 4 * n + 40))
     hb = holder_bounds(s)
-    return {"n": n, "scheme": s, "mask_ok": mask_ok, "rd": rd, "tau": tau, "support": s.support, "study": st, "holder": hb}
+    ext = None
+    pv = Fraction(PUB_RH[n])
+    if n >= 3 and hb.lower is not None and hb.lower.value < pv - Fraction(1, 200):
+        b = s.difference(hb.lower.gamma)
+        ell = max(e for e in range(16, EXT_ELL + 1) if norms.iterated_length(b, e) <= EXT_MAX_LENGTH)
+        if ell > 16:
+            ext = lower_bound(s, ell_max=ell, gammas=[hb.lower.gamma])
+    return {"n": n, "scheme": s, "mask_ok": mask_ok, "rd": rd, "tau": tau, "support": s.support, "study": st, "holder": hb, "ext": ext}
 
 
 def _sec5(ctx, add, shared=None):
@@ -983,9 +991,9 @@ def _sec5(ctx, add, shared=None):
             ex_val = Fraction(hb.exact) if "log" not in hb.exact else None
         else:
             ex_val = None
-        ext = (shared or {}).get("eq1_ext") if n == 2 else None
-        if ext is not None and ext.value >= pv:
-            status = "reproduced"
+        ext = (shared or {}).get("eq1_ext") if n == 2 else r.get("ext")
+        if ext is not None and ext.value >= pv - half:
+            status = "reproduced" if ext.value <= pv + half or n == 2 else "improved"
         elif ex_val is not None and ex_val != pv:
             status = "improved" if ex_val > pv else "differs"
         elif lo.value >= pv - half:
@@ -1000,31 +1008,40 @@ def _sec5(ctx, add, shared=None):
                 + (f", exact {hb.exact}" if hb.exact else "")
                 + (f"; lower {fmt_decimal(ext.value, 5, 'down')} with l = {ext.ell}" if ext is not None else ""))
         ev = {"reproduced": ("our certified lower bound rounds to the printed value (tolerance: half a unit in the 2nd decimal)" if ext is None else
-                             f"with l <= 16 our lower bound is {fmt_decimal(lo.value, 5, 'down')} < {pub}; with l = {ext.ell} (see holder-eq1) "
-                             f"alpha >= {fmt_decimal(ext.value, 5, 'down')} >= {pub}"),
-              "improved": "our certified lower bound is larger than the printed one" + (f" (exact value {hb.exact}: the printed 1 is a valid but weak lower bound; "
+                             f"with l <= 16 our lower bound is {fmt_decimal(lo.value, 5, 'down')} < {pub}; with l = {ext.ell} "
+                             f"(certified float enclosure N_{ext.ell}(b_{ext.gamma}) <= {fmt_decimal(ext.norm_bound, 8, 'up')}; no stdlib-checker certificate: "
+                             f"too many coefficients) alpha >= {fmt_decimal(ext.value, 5, 'down')}, which rounds to (or exceeds) the printed {pub}"),
+              "improved": ("our certified lower bound is larger than the printed one" if ext is None else
+                           f"with l = {ext.ell} (certified float enclosure) our lower bound {fmt_decimal(ext.value, 5, 'down')} exceeds the printed one") + (f" (exact value {hb.exact}: the printed 1 is a valid but weak lower bound; "
                                                                                        "the quadratic B-spline is C^1 with Lipschitz derivative)" if hb.exact else ""),
               "unverifiable": "printed value lies strictly inside our certified interval [lower, upper]: consistent, not proved by norms with l <= 16",
               "differs": "printed lower bound exceeds our certified upper bound"}[status]
         add(Claim(PAPER, f"RH-n{n}", "§5, table", f"Hölder regularity lower bound R_H of the {2 * n}-point scheme", pub, ours, status,
-                  _cert_path(certname), ev + f"; lower: gamma={lo.gamma}, l={lo.ell}; upper: "
+                  _cert_path(certname) if ext is None else f"dfh2005_holder.csv#n={n}", ev + f"; lower: gamma={lo.gamma}, l={lo.ell}; upper: "
                   + (f"gamma={up.gamma}, word {''.join(map(str, up.word))}" if up else hb.upper_reason)))
         k = lo.gamma
-        exact_class = up is not None and up.value < k + 1
+        # not C^(k+1): a certified upper bound below k+1, or the boundary argument at k+1 (which excludes C^(k+1) itself)
+        exact_class = up is not None and (up.value < k + 1 or (up.boundary and up.gamma == k))
         add(Claim(PAPER, f"2n-class-n{n}", "§5", f"smoothness class of the {2 * n}-point scheme (implied by R_H)", f"C^{int(pv) if pv != int(pv) else int(pv)} (floor of R_H)" if n > 1 else "C^1",
-                  f"C^{k}" + (f" and not C^{k + 1} (upper bound {fmt_decimal(up.value, 6, 'up')} < {k + 1})" if exact_class else ""),
-                  "reproduced" if k == int(pv) or (n == 1 and k == 1) else ("improved" if k > int(pv) else "differs"), _cert_path(certname)))
+                  f"C^{k}" + ((f" and not C^{k + 1} (upper bound {fmt_decimal(up.value, 6, 'up')} < {k + 1})" if up.value < k + 1 else
+                              f" and not C^{k + 1} (boundary eigenvalue argument: phi^({k}) is not C^1)") if exact_class else ""),
+                  ("improved" if exact_class else "reproduced") if k == int(pv) or (n == 1 and k == 1) else ("improved" if k > int(pv) else "differs"),
+                  _cert_path(certname), "C^k: N_l(b_k) < 1 (certificate); not C^(k+1): the certified Hölder upper bound is below k+1 — beyond the paper, which gives lower bounds only"
+                  if exact_class else ""))
         rows.append([n, s.support[0], s.support[1], r["rd"], str(r["tau"]), r["mask_ok"], f"{fo:.4f}", k, exact_class])
         hrows.append([n, pub, fmt_rational(lo.value), fmt_decimal(lo.value, 6, "down"), lo.gamma, lo.ell, fmt_rational(lo.norm_bound),
+                      fmt_decimal(ext.value, 6, "down") if ext else "", ext.ell if ext else "",
                       fmt_rational(up.value) if up else "", fmt_decimal(up.value, 6, "up") if up else "", "".join(map(str, up.word)) if up else "",
                       hb.exact or "", (up.closed_form or "") if up else "", status])
-        tex.append([n, pub, fmt_decimal(lo.value, 6, "down"), fmt_decimal(up.value, 6, "up") if up else "?", hb.exact or "", f"C^{k}"])
+        tex.append([n, pub, fmt_decimal(lo.value, 6, "down") + (f" ({fmt_decimal(ext.value, 6, 'down')}, l={ext.ell})" if ext else ""),
+                    fmt_decimal(up.value, 6, "up") if up else "?", hb.exact or (up.closed_form if up and up.closed_form else ""), f"C^{k}"])
     _write_table(ctx, "dfh2005_sec5", ["n", "support_lo", "support_hi", "reproduction_degree", "tau", "mask_is_lagrange", "fitted_order_estimate", "C_k", "not_C_k+1"],
                  rows, "DFH §5: the 2n-point schemes (exact properties; fitted order is an estimate).")
     _write_table(ctx, "dfh2005_holder", ["n", "published_RH", "lower", "lower_decimal", "lower_gamma", "lower_ell", "lower_norm_bound",
+                                         "lower_extended_decimal", "lower_extended_ell",
                                          "upper", "upper_decimal", "upper_word", "exact", "upper_closed_form", "status"], hrows,
                  "DFH §5: Hölder regularity of the 2n-point schemes, certified lower/upper bounds vs the published R_H.",
-                 tex_header=["n", "published", "lower (certified)", "upper (certified)", "exact", "class"], tex_rows=tex)
+                 tex_header=["n", "published", "lower (certified, l<=16; extended)", "upper (certified)", "exact / upper closed form", "class"], tex_rows=tex)
     ctx.write_text("dfh2005_sec5_convergence.csv", csv_text(results[0]["study"].csv_header, conv))
     ctx.write_text("dfh2005_sec5_convergence.tex", latex_table(["scheme", "h", "max error (estimate)", "local order (estimate)"],
                                                                [[r[0], r[4], r[6], r[7]] for r in conv],
