@@ -139,3 +139,14 @@ def test_deterministic_jobs_1_and_2(tmp_path, reference):
     d2 = tmp_path / "j2"
     _run(d2, jobs=2)
     assert _snapshot(d2) == reference
+
+
+def test_deterministic_dask_local_cluster(tmp_path, reference):
+    """``--dask ADDRESS`` (an in-process LocalCluster) gives the same bytes as ``--jobs 1``."""
+    distributed = pytest.importorskip("distributed")
+    from subdivcert.cli import main
+
+    d = tmp_path / "dask"
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None) as cluster:
+        assert main(["reproduce", "--only", "core", "--out", str(d), "--dask", cluster.scheduler_address]) == 0
+    assert _snapshot(d) == reference
