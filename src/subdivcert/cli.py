@@ -467,7 +467,10 @@ def cmd_range(args) -> int:
     if args.json:
         _out(out)
     else:
-        print(f"{fam.name}: C^{args.gamma} by N_{ell}(b_{args.gamma}({fam.param})) < 1, window {'[' + ', '.join(out['window']) + ']' if out['window'] else '(none: divisibility points)'}: {res.kind}")
+        if res.kind == "point":
+            print(f"{fam.name}: C^{args.gamma} needs (1+z)^{args.gamma + 1} | a_{fam.param}, which holds only at isolated {fam.param}: point")
+        else:
+            print(f"{fam.name}: C^{args.gamma} by N_{ell}(b_{args.gamma}({fam.param})) < 1, window [{', '.join(out['window'] or [])}]: {res.kind}")
         if len(comps) > 1:
             print(f"  {len(comps)} connected components")
         for i, c in enumerate(comps):
