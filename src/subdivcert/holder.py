@@ -9,8 +9,9 @@ means ``phi in C^r`` and ``phi^(r)`` is beta-Hölder.  Notation as everywhere:
 (:mod:`subdivcert.norms`).
 
 Lower bound (Rioul 1992, *Simple regularity criteria for subdivision schemes*,
-SIAM J. Math. Anal. 23, Thm 5.?/§5; Dyn–Levin 2002, Acta Numerica, §4,
-Thm 4.13 & Cor. 4.11; Dyn 1992, Thm 3.4)
+SIAM J. Math. Anal. 23:1544–1576, the sup-norm criterion; Dyn–Levin 2002,
+*Subdivision schemes in geometric modelling*, Acta Numerica 11, §4, with
+Cor. 4.11 for the C^gamma part as cited by DFH; Dyn 1992, Thm 3.4)
     If ``(1+z)^(gamma+1) | a`` and ``N_l(b_gamma) < 1`` then ``S`` is ``C^gamma``
     and ``alpha >= gamma + min(1, -log2(N_l(b_gamma)) / l)``.  (The scaled
     differences ``d^k = 2^(gamma k) Delta^(gamma+1) f^k`` obey
@@ -26,9 +27,11 @@ Thm 4.13 & Cor. 4.11; Dyn 1992, Thm 3.4)
     arithmetic, so ``lower`` is provably below the real number.
 
 Upper bound (the argument of Daubechies–Lagarias 1992, *Two-scale difference
-equations II*, SIAM J. Math. Anal. 23, §3–4, and Rioul 1992, §6, made
-self-contained here; its hypotheses are *checked*, not assumed)
-    Fix ``gamma`` with ``S`` certified ``C^gamma`` (exact norm).  Let the mask be
+equations II. Local regularity, infinite products of matrices and fractals*,
+SIAM J. Math. Anal. 23:1031–1079, and of Rioul 1992, made self-contained
+here so that no stability assumption is imported: the one hypothesis the
+argument needs is *checked exactly*, not assumed)
+    Fix ``gamma`` with ``S`` certified ``C^gamma`` (a proved ``N_l(b_gamma) < 1``).  Let the mask be
     supported on ``[lo, hi]`` and take the interval ``[0, L]`` (``L = 2``).  The
     limit on ``[0, L]`` depends only on the data window ``W = {1-hi, ..., L-1-lo}``,
     and ``phi^(gamma)`` on ``[0, L]`` up to a constant only on the differences
@@ -97,9 +100,9 @@ from .schemes import Scheme, SchemeError
 
 DENOM = 10 ** 4  # the rational bounds are gamma + p/DENOM
 
-THEOREM_LOWER = ("Rioul 1992 / Dyn-Levin 2002 §4 (Thm 4.13, Cor. 4.11): N_l(b_gamma) < 1 implies C^gamma and "
+THEOREM_LOWER = ("Rioul 1992 / Dyn-Levin 2002 §4 (Cor. 4.11): N_l(b_gamma) < 1 implies C^gamma and "
                  "alpha >= gamma + min(1, -log2(N_l(b_gamma))/l)")
-THEOREM_UPPER = ("Daubechies-Lagarias 1992 §3-4 / Rioul 1992 §6, argument made explicit in subdivcert.holder: "
+THEOREM_UPPER = ("Daubechies-Lagarias 1992 / Rioul 1992, argument made explicit in subdivcert.holder: "
                  "if S is C^gamma and u -> g_u^(gamma) is injective mod constants on [0,L] (checked exactly), then "
                  "alpha <= gamma - log2|lambda|/|w| for every eigenvalue lambda of a product B_w of transition matrices "
                  "with |lambda| > 2^-|w|; alpha <= gamma+1 at |lambda| = 2^-|w| under the non-polynomial check")

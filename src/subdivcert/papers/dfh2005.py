@@ -116,13 +116,8 @@ def _sym(L: Laurent, var=Z):
 
 
 def _laurent_from_sympy(expr, var=Z) -> Laurent:
-    expr = sympy.expand(expr)
-    d = {}
-    for term in sympy.Add.make_args(expr):
-        c, e = term.as_coeff_exponent(var)
-        c = sympy.nsimplify(c)
-        d[int(e)] = d.get(int(e), 0) + Fraction(int(sympy.fraction(c)[0]), int(sympy.fraction(c)[1]))
-    return Laurent.from_dict({k: v for k, v in d.items() if v != 0})
+    """A rational Laurent polynomial given as a SymPy expression, as a :class:`Laurent`."""
+    return Laurent.from_dict({e: Fraction(int(c.p), int(c.q)) for e, c in _coeff_dict(expr, var).items()})
 
 
 def _fam_sym(fam):
@@ -130,11 +125,11 @@ def _fam_sym(fam):
 
 
 def _coeff_dict(expr, var=Z) -> dict:
-    expr = sympy.expand(expr)
-    d = {}
-    for term in sympy.Add.make_args(expr):
-        c, e = term.as_independent(var, as_Add=False)
-        e = sympy.degree(e, var) if e.has(var) and not e.is_Pow or (e.is_Pow and e.exp > 0) else (-sympy.degree(1 / e, var) if e.has(var) else 0)
+    """``{exponent: coefficient}`` of a Laurent polynomial in ``var`` (coefficients may contain w)."""
+    d: dict = {}
+    for term in sympy.Add.make_args(sympy.expand(expr)):
+        c, e = term.as_coeff_exponent(var)
+        assert not c.has(var) and e.is_integer, f"not a Laurent monomial: {term}"
         d[int(e)] = sympy.expand(d.get(int(e), 0) + c)
     return {k: v for k, v in d.items() if v != 0}
 
@@ -242,7 +237,14 @@ def norm_at(cp: dict, w) -> sympy.Expr:
 
 
 def set_below_one(pieces, bps, cp) -> list[tuple]:
-    """The exact set ``{w : N < 1}`` as a list of open intervals with algebraic ends."""
+    """The exact set ``{w : N < 1}`` as a list of ``(lo, hi)`` (algebraic ends, None = infinite).
+
+    The critical points are the breakpoints and, on every piece, the real roots
+    of ``S_j - 1``; between two consecutive critical points ``N < 1`` is
+    constant (decided at a rational sample), and each critical point is decided
+    exactly.  Components are maximal runs; an end is open unless stated by the
+    caller (here every end is a point with ``N = 1`` or a breakpoint, reported as given).
+    """
     crit = set(bps)
     for pc in pieces:
         for S in pc["classes"].values():
@@ -251,26 +253,21 @@ def set_below_one(pieces, bps, cp) -> list[tuple]:
                     crit.add(r)
     pts = sorted(crit, key=lambda r: sympy.N(r, 50))
     ends = [None] + pts + [None]
-    inside = []
-    for a, b in zip(ends, ends[1:]):
-        s = _sample_between(a, b)
-        inside.append(norm_at(cp, s) < 1)
-    # points themselves: N(pt) < 1 possible at breakpoints; record them
-    pt_in = [bool(norm_at(cp, p) < 1) for p in pts]
-    out = []
-    cur = None
+    # the line as the sequence: gap_0, pt_0, gap_1, pt_1, ..., gap_n
+    seq = []
     for k, (a, b) in enumerate(zip(ends, ends[1:])):
-        if inside[k]:
-            if cur is None:
-                cur = [a, b]
-            else:
-                cur[1] = b
-            if k < len(pts) and pt_in[k] and k + 1 < len(inside) and inside[k + 1]:
-                continue
-        if not inside[k] or k == len(pts) or not (pt_in[k] and inside[k + 1]):
-            if cur is not None:
-                out.append(tuple(cur))
-                cur = None
+        seq.append((a, b, bool(norm_at(cp, _sample_between(a, b)) < 1)))
+        if k < len(pts):
+            seq.append((pts[k], pts[k], bool(norm_at(cp, pts[k]) < 1)))
+    out, cur = [], None
+    for a, b, inside in seq:
+        if inside:
+            cur = [a, b] if cur is None else [cur[0], b]
+        elif cur is not None:
+            out.append(tuple(cur))
+            cur = None
+    if cur is not None:
+        out.append(tuple(cur))
     return out
 
 
