@@ -352,9 +352,9 @@ def produce(ctx) -> list[Claim]:
     ctx.progress("[dfh2005] §2-3")
     _sec23(ctx, add, shared)
     ctx.progress("[dfh2005] §4 norms")
-    _sec4(ctx, add)
+    _sec4(ctx, add, shared)
     ctx.progress("[dfh2005] §4 tightness")
-    _tightness(ctx, add)
+    _tightness(ctx, add, shared)
     ctx.progress("[dfh2005] §5")
     _sec5(ctx, add, shared)
     return claims
@@ -525,7 +525,7 @@ def _tension_available():
         return None
 
 
-def _sec4(ctx, add):
+def _sec4(ctx, add, shared=None):
     fam = dfh_tension()
     a_w = _fam_sym(fam)
     # the family: w = 0 Chaikin, w = 1/128 eq. (1)
@@ -586,7 +586,7 @@ def _sec4(ctx, add):
               "dfh2005_sec4.csv#support", "phi support = mask support (Dyn-Levin 2002 §2.2)"))
     rows.append(["support_w>0", "[-4, 3]"])
     rows.append(["support_w=0", str(list(sup0))])
-    _c2_range(ctx, add, fam, rows, end)
+    _c2_range(ctx, add, fam, rows, end, shared if shared is not None else {})
     _write_table(ctx, "dfh2005_sec4", ["item", "value"], rows, "DFH 2005 §4: the tension family (exact).")
 
 
@@ -614,7 +614,7 @@ def with_degenerate_lower_end(rec: dict, t0: Fraction) -> dict:
     return rec
 
 
-def _c2_range(ctx, add, fam, rows, end2):
+def _c2_range(ctx, add, fam, rows, end2, shared):
     """The claim "C^2 for w in (0, 1/48], by l up to 12" for every w of the interval."""
     wq = Fraction(1, 48)
     # minimal l at w = 1/48, exact norms
@@ -688,6 +688,7 @@ def _c2_range(ctx, add, fam, rows, end2):
     for ell in sorted(ups):
         rows.append([f"C2_range_l{ell}_upper", fmt_decimal(ups[ell][1], 15, "down")])
     best = max(ups[ell][1] for ell in ups)
+    shared["c2_certified_upper"] = best
     add(Claim(PAPER, "C2-largest-w", "§4", "the largest w certified C^2 with l <= 13 (the paper's range ends at 1/48)", "1/48",
               f"{fmt_decimal(best, 12, 'down')} (l = 13)", "improved" if best > wq else "reproduced", "dfh2005_c2_range.csv",
               "the C^2 range extends beyond 1/48 (certified upper ends per l in dfh2005_c2_range.csv)"))
@@ -822,7 +823,7 @@ def _ball_fraction(b) -> tuple[Fraction, Fraction]:
     return arb_interval(b)
 
 
-def _tightness(ctx, add):
+def _tightness(ctx, add, shared=None):
     ts = tightness_symbolic()
     add(Claim(PAPER, "Mw", "§4, p. 6", "the 6x6 block M_w of the subdivision matrix", "as printed (rows: even/odd rules, shifted)",
               "rows = fine indices -2..3, columns = coarse -2..3 of our subdivision matrix", "reproduced" if ts["M_ok"] else "differs",
@@ -836,6 +837,16 @@ def _tightness(ctx, add):
               f"alpha = {sympy.factor(al)}, beta = {sympy.factor(be)}, gamma = {sympy.factor(ga)} (normalised x~ . 1 = 1)",
               "reproduced" if ok_ev else "differs", "dfh2005_tightness.csv#eigvec", f"also phi_w(0) = gamma from the integer eigenproblem: {sympy.simplify(ts['phi0'] - ga) == 0}"))
     phi = ts["phi"]
+    # a third computation: the core's exact dyadic values (limitfn) at rational w
+    from ..limitfn import values_exact
+
+    fam = dfh_tension()
+    core_ok = True
+    for wq in (Fraction(1, 128), Fraction(1, 100), Fraction(1, 48), Fraction(1, 60)):
+        g = values_exact(fam.at(wq), 1)
+        for i in range(-3, 4):
+            core_ok = core_ok and g.at(Fraction(2 * i - 1, 2)) == Fraction(str(sympy.Rational(phi[i].subs(W, sympy.Rational(wq.numerator, wq.denominator)))))
+    ts["agree_core"] = core_ok
     names = {-1: "phi(-1/2)", 1: "phi(1/2)", 3: "phi(3/2)", 5: "phi(5/2)"}
     keys = {-1: 0, 1: 1, 3: 2, 5: 3}
     rows = []
@@ -854,7 +865,8 @@ def _tightness(ctx, add):
                        f"the paper's own table prints {printed_table}: the numbers support ours; printed - ours = {sympy.factor(sympy.simplify(pub - ours))}")
         add(Claim(PAPER, f"phi-formula-{names[k2]}", "§4, p. 6", f"{names[k2].replace('phi', 'phi_w')} as a rational function of w",
                   str(pub), str(ours), "reproduced" if same else "differs", "dfh2005_tightness.csv#phi",
-                  ("eigenvector formula and the independent integer-eigenproblem computation agree symbolically: " + str(ts["agree"])) + ("; " + ev_note if ev_note else "")))
+                  ("eigenvector formula and the independent integer-eigenproblem computation agree symbolically: " + str(ts["agree"])
+                   + f"; and equal limitfn.values_exact at w = 1/128, 1/100, 1/60, 1/48: {ts['agree_core']}") + ("; " + ev_note if ev_note else "")))
         rows.append([names[k2], str(ours), str(pub), same])
     T = ts["T"]
     add(Claim(PAPER, "T-def", "§4, p. 6", "T(w) = sum (phi(i-1/2) - delta)^2 = (phi(-1/2)-1)^2 + 2 sum_{i=1..3} phi(i-1/2)^2",
@@ -869,10 +881,15 @@ def _tightness(ctx, add):
     with mpmath.workdps(60):
         f = sympy.lambdify(W, mp, "mpmath")
         wdisp = mpmath.findroot(f, mpmath.mpf(ilo.numerator) / ilo.denominator)
-    ok_w = fmt_decimal(ilo, 5) == PUB_WSTAR[:7] or abs(ilo - Fraction(PUB_WSTAR)) <= HALF_ULP6
+    ok_w = abs(ilo - Fraction(PUB_WSTAR)) <= HALF_ULP6
+    # the same minimiser on our whole certified C^2 range [0, w_13] (beyond the paper's 1/48)
+    wbig = (shared or {}).get("c2_certified_upper")
+    ws_big = wstar_exact(T, (Fraction(0), wbig)) if wbig is not None else None
+    big_ok = ws_big is not None and ws_big["proved_global_min"] and ws_big["best"]["isolating"][0] <= ihi and ilo <= ws_big["best"]["isolating"][1]
     add(Claim(PAPER, "wstar", "§4, p. 6", "the global minimum of T is at w* ~ 0.013723", "0.013723",
               f"w* = {digits30}... (30 correct digits), the root of {sympy.factor(mp)} in a rational isolating interval of width < 1e-36 "
-              f"(dfh2005_wstar.json); global minimum of T on [0, 1/48] proved: {ws['proved_global_min']}",
+              f"(dfh2005_wstar.json); global minimum of T on [0, 1/48] proved: {ws['proved_global_min']}"
+              + (f"; also on our certified C^2 range [0, {fmt_decimal(wbig, 8, 'down')}]: {big_ok}" if wbig is not None else ""),
               "reproduced" if ok_w and ws["proved_global_min"] else "differs", "dfh2005_wstar.json",
               "exact: T' numerator factored over Q; real roots in the window isolated (sign change, exact bisection to 1e-36); "
               "T enclosed on each isolating interval (arb, 300 bits) and compared with T(0), T(1/48) exactly"))
