@@ -288,3 +288,44 @@ def test_subprocess_good_and_bad(cmd):
     r = subprocess.run(cmd + ["nosuch-command"], capture_output=True, text=True, env=_env(), timeout=120)
     assert r.returncode == 2
     assert_one_line_error(r.stderr)
+
+
+# ------------------------------------------------------------ property tests
+from fractions import Fraction  # noqa: E402
+
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+from subdivcert.cli import UsageError, parse_rational  # noqa: E402
+
+
+@given(st.fractions())
+def test_parse_rational_roundtrip(q):
+    """Law: the CLI reads back exactly what str(Fraction) writes."""
+    assert parse_rational(str(q)) == q
+
+
+@given(st.text(max_size=12))
+def test_parse_rational_total(text):
+    """Any text is either an exact rational or a UsageError (never another exception)."""
+    try:
+        parse_rational(text)
+    except UsageError:
+        pass
+
+
+@settings(suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])  # capsys is read per call
+@given(st.lists(st.fractions(min_value=-2, max_value=2, max_denominator=64), min_size=1, max_size=7),
+       st.integers(-4, 4))
+def test_norm_on_random_masks(capsys, coeffs, offset):
+    """Random masks: exit 0 with the core's exact value, or exit 2 with one line; never a traceback."""
+    from subdivcert import norms
+    from subdivcert.schemes import Scheme
+
+    mask = ",".join(str(c) for c in coeffs)
+    rc, out, err = run_main(capsys, ["norm", mask, "--offset", str(offset), "--gamma", "0", "--ell", "2", "--exact", "--json"])
+    assert rc in (0, 2), err
+    if rc == 2:
+        assert_one_line_error(err)
+        return
+    s = Scheme.from_mask(coeffs, offset)
+    assert Fraction(json.loads(out)["norm"]) == norms.norm_exact(s.difference(0), 2)
