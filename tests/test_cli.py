@@ -253,8 +253,8 @@ def test_check_edited_mask_fails(tmp_path, capsys):
     p.write_text(json.dumps(d))
     rc = main(["check", str(p)])
     out, err = capsys.readouterr()
-    assert rc in (1, 2)
-    assert "Traceback" not in out + err
+    assert rc == 1  # readable but not re-proved
+    assert "FAIL" in out + err and "Traceback" not in out + err
 
 
 def test_check_missing_file(capsys, tmp_path):
