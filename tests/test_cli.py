@@ -87,6 +87,8 @@ BAD = [
     (["analyze", "1,2,x"], "malformed"),
     (["analyze", "1/2,1/0,1/2"], "zero denominator"),
     (["analyze", ","], "empty mask"),
+    (["analyze", "1e999999999,1"], "exponent"),  # refused before building a huge integer
+    (["analyze", "1,,1"], "malformed"),
     (["analyze", "1,1,1"], "not a convergent"),  # a(1) = 3
     (["analyze", "3/2,1/2"], "a(-1) = 1"),  # a(1) = 2 but a(-1) = 1
     (["analyze", "clly:4"], "--param"),

@@ -61,14 +61,18 @@ class _Parser(argparse.ArgumentParser):
 
 
 _FORMATTER = argparse.RawDescriptionHelpFormatter
+MAX_EXPONENT = 4000  # "1e999999999" would build a billion-digit integer
 _NEGATIVE_VALUE_RE = re.compile(r"^-\.?\d")
 _RATIONAL_RE = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(\s*/\s*[-+]?\d+)?\s*$")
 
 
 def parse_rational(text: str, what: str = "rational") -> Fraction:
     """``"p/q"``, an integer or a finite decimal, read exactly.  Raises UsageError."""
-    if text is None or not _RATIONAL_RE.match(str(text)):
+    m = _RATIONAL_RE.match(str(text)) if text is not None else None
+    if m is None:
         raise UsageError(f"malformed {what} {text!r}: expected an exact rational like -5/128 or 0.25")
+    if m.group(3) and abs(int(m.group(3)[1:])) > MAX_EXPONENT:
+        raise UsageError(f"malformed {what} {text!r}: decimal exponent beyond +-{MAX_EXPONENT}")
     try:
         return Fraction(str(text).replace(" ", ""))
     except ZeroDivisionError:
@@ -136,7 +140,11 @@ def _refuse_if_too_large(b, ell: int, exact: bool) -> None:
     """Estimate first and refuse with the estimate (``norms.NormTooLarge``)."""
     from . import norms
 
-    norms._check_memory(b, ell, exact, norms.DEFAULT_MEMORY_LIMIT)
+    est = norms.estimate_bytes(b, ell, exact)
+    if est > norms.DEFAULT_MEMORY_LIMIT:
+        raise norms.NormTooLarge(f"N_{ell} ({'exact' if exact else 'certified'} path) needs about {est / 2 ** 30:.1f} GiB "
+                                 f"({norms.iterated_length(b, ell)} coefficients); the limit is "
+                                 f"{norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")
 
 
 def _out(obj) -> None:
