@@ -238,6 +238,7 @@ def test_main_prints_claims_and_hypotheses(tmp_path, capsys):
     (d / "dfh.json").write_text(json_text(_dfh_record()))
     (d / "chaikin.json").write_text(json_text(certify(families.chaikin(), 1).record()))
     (tmp_path / "gen" / "MANIFEST.json").write_text(json.dumps({"format": "subdivcert-manifest/1", "files": {}}))
+    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: skipped under --all
     assert main(["--all", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
     assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: Dyn 1992" in out
@@ -585,3 +586,47 @@ def test_taylor_bounds_are_monotone_under_inclusion(a, w, p, q):
     for j in range(fam.M):
         assert class_upper(fam, j, lo2, hi2) <= class_upper(fam, j, lo, hi)
         assert class_lower(fam, j, lo2, hi2) >= class_lower(fam, j, lo, hi)
+
+
+# ------------------------------------------------------------------ the committed certificates
+GENERATED = Path(__file__).resolve().parents[1] / "generated" / "certificates"
+
+
+def _always_included():
+    """Committed certificates that ``--sample`` always includes (clly:L with L <= 4, DFH)."""
+    from subdivcert.checker.cli import _name_of, must_include
+
+    paths = sorted(GENERATED.rglob("*.json")) if GENERATED.is_dir() else []
+    return [p for p in paths if must_include(_name_of(p))]
+
+
+BIG = 200_000  # bytes: larger certificates (long outside lists) take tens of seconds
+
+
+def test_generated_small_certificates_reprove():
+    """Every committed clly:L (L <= 4) / DFH certificate under 200 kB is re-proved in every run."""
+    paths = [p for p in _always_included() if p.stat().st_size < BIG]
+    if not paths:
+        pytest.skip("no committed clly:L<=4 / DFH certificates yet")
+    for p in paths:
+        r = check_file(p)
+        assert r.ok, (p.name, r.reasons)
+
+
+@pytest.mark.slow
+def test_generated_large_small_L_certificates_reprove():
+    """The remaining (large) committed clly:L (L <= 4) / DFH certificates."""
+    paths = [p for p in _always_included() if p.stat().st_size >= BIG]
+    if not paths:
+        pytest.skip("no large committed clly:L<=4 / DFH certificates")
+    for p in paths:
+        r = check_file(p)
+        assert r.ok, (p.name, r.reasons)
+
+
+@pytest.mark.slow
+def test_generated_sample_reproves():
+    """A deterministic sample (python -m subdivcert.checker --all generated --sample 12) re-proves."""
+    if not GENERATED.is_dir() or not any(GENERATED.rglob("*.json")):
+        pytest.skip("no committed certificates")
+    assert main(["--all", str(GENERATED.parent), "--sample", "12"]) == 0

@@ -75,9 +75,9 @@ def _collect(dirs) -> tuple[list[Path], int]:
         for p in sorted(root.rglob("*.json")):
             if p.name.startswith("."):
                 continue
-            try:  # skip other JSON documents (e.g. MANIFEST.json); corrupt files are kept and reported
+            try:  # skip other JSON documents (MANIFEST.json, tables as JSON); corrupt files are kept and reported
                 obj = json.loads(p.read_text("utf-8"))
-                if isinstance(obj, dict) and "format" in obj and obj["format"] != FORMAT:
+                if isinstance(obj, dict) and (obj.get("format", FORMAT) != FORMAT or ("format" not in obj and "kind" not in obj)):
                     skipped += 1
                     continue
             except Exception:
