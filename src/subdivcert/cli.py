@@ -673,10 +673,11 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--offset", type=int, default=0, metavar="K")
     a.add_argument("--gamma", type=int, required=True, metavar="G")
     a.add_argument("--ell", type=int, default=None, metavar="L", help="ell of the norm (default 13)")
-    a.add_argument("--window", metavar="a,b", help="search window (default: the engine's)")
-    a.add_argument("--json", action="store_true")
-    a.add_argument("--jobs", type=int, default=1, metavar="N", help="local worker processes")
-    a.add_argument("--dask", metavar="ADDRESS", help="run the tasks on an existing Dask scheduler")
+    a.add_argument("--window", metavar="a,b", help="search window (default: the engine's, proved to contain the whole set)")
+    a.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="local worker processes, used when the engine accepts an executor (one range runs serially otherwise; a note says so)")
+    a.add_argument("--dask", metavar="ADDRESS", help="an existing Dask scheduler, same condition as --jobs")
+    a.add_argument("--json", action="store_true", help="machine-readable output (schema subdivcert-range/1)")
     a.add_argument("--progress", action="store_true", help="show the engine's progress on stderr")
 
     a = add("holder", "certified lower/upper bounds of the Hölder exponent (exact where they meet)")
@@ -684,9 +685,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     a = add("reproduce", "regenerate the certificates and tables (make reproduce-tables)")
     a.add_argument("--only", action="append", metavar="NAME", help="core, dfh2005, clly2006, figures (repeatable or comma-separated)")
-    a.add_argument("--jobs", type=int, default=1, metavar="N")
-    a.add_argument("--out", default="generated", metavar="DIR")
-    a.add_argument("--dask", metavar="ADDRESS")
+    a.add_argument("--jobs", type=int, default=1, metavar="N", help="local worker processes (default 1); output is byte-identical")
+    a.add_argument("--out", default="generated", metavar="DIR", help="output directory (default generated)")
+    a.add_argument("--dask", metavar="ADDRESS", help="run the tasks on an existing Dask scheduler instead")
 
     a = add("check", "re-prove certificate files with the independent checker")
     a.add_argument("paths", nargs="*", metavar="PATH")
