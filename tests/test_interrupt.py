@@ -101,8 +101,11 @@ def test_interrupt_leaves_old_or_new(tmp_path, reference, sig, delay, jobs):
     proc = subprocess.Popen(_cmd(d, jobs), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_env())
     # wait until the producer has started, then interrupt after `delay`
     t0 = time.monotonic()
-    line = proc.stderr.readline()
-    assert "[core] start" in line, line
+    seen = []
+    while not any("[core] start" in l for l in seen):
+        line = proc.stderr.readline()
+        assert line, f"reproduce ended before starting: {seen}"
+        seen.append(line)
     if delay == "writing":
         _first_new_file(d, proc)
     else:
