@@ -352,9 +352,9 @@ def fig_dfh5(ctx):
             lab = name + " (discrete estimate, C^1 only)"
         a.plot(x, k, ls, color=f"C{i}", label=lab)
     a.axhline(1.0, color="k", ls="--", lw=1.0, label="interpolating circle (curvature 1)")
-    a.set_xlabel("parameter x (control point i at x = i)")
+    a.set_xlabel("parameter x of c(x) = sum_i P_i phi(x - i)")
     a.set_ylabel("curvature")
-    a.set_ylim(-0.5, 3.0)
+    a.set_ylim(0.0, 2.5)
     a.legend(loc="upper right")
     a.set_title(f"DFH Fig. 5: curvature of the Fig. 4 curves\n(tight: {wlabel})")
     fig.tight_layout()
@@ -376,8 +376,9 @@ def fig_dfh7(ctx):
             a.plot(c[:, 0], c[:, 1], ls, color="C0" if ls == "-" else "C3", label=lab)
         a.set_aspect("equal")
         a.set_title(name)
-        a.legend(loc="upper right")
-    fig.suptitle(f"DFH Fig. 7: locality, point {MOVED_INDEX} moved (phi supported on [-4, 3]: only x in ({MOVED_INDEX - 3}, {MOVED_INDEX + 4}) mod n changes)\ntight: {wlabel}", fontsize=8)
+        a.legend(loc="best")
+    assert F.dfh_four_point().support == (-4, 3)
+    fig.suptitle(f"DFH Fig. 7: locality, point {MOVED_INDEX} moved (phi supported on [-4, 3]: only x in ({MOVED_INDEX - 4}, {MOVED_INDEX + 3}) mod n changes)\ntight: {wlabel}", fontsize=8)
     fig.tight_layout()
     return fig, "DFH Fig. 7: locality of the basic functions: one control point moved to the right (dashed); only the part of the curve over the support of phi(x - i) changes."
 
@@ -466,7 +467,14 @@ def fig_clly_table3(ctx):
     return fig, "CLLY Table 3: phi of the cubic B-spline, of DD 4-point and of S_4 (omega = 3/100)."
 
 
+# (lo, hi, step) of a coarse grid, plus a finer one where the high-order bands are
 NORM_GRIDS = {4: (-0.16, 0.26, 0.005), 6: (-0.07, 0.09, 0.002)}
+NORM_FINE = {4: (0.0, 0.08, 0.001), 6: (-0.004, 0.03, 0.0005)}
+
+
+def _grid_points(lo, hi, st) -> set:
+    n = int(round((hi - lo) / st))
+    return {Fraction(round((lo + i * st) * 10 ** 6), 10 ** 6) for i in range(n + 1)}
 NORM_ELL = 13
 
 
@@ -480,10 +488,12 @@ def fig_norms(ctx):
     caps = []
     for a, L in zip(ax[:, 0], sorted(NORM_GRIDS)):
         lo, hi, st = NORM_GRIDS[L]
-        n = int(round((hi - lo) / st))
-        grid = [Fraction(round((lo + i * st) * 10 ** 6), 10 ** 6) for i in range(n + 1)]
+        grid = sorted(_grid_points(lo, hi, st) | _grid_points(*NORM_FINE[L]))
         gam = list(range(0, F.clly(L).factor_order()))
-        ranges, src = certified_ranges(ctx, L, gam)
+        # CSV only: the engine takes minutes for all ten (L, gamma) ranges at l = 13
+        ranges, src = certified_ranges(ctx, L, gam, use_engine=False)
+        if not ranges:
+            src = "certified bands not available (run the clly2006 producer first)"
         _shade(a, ranges)
         xs = [float(q) for q in grid]
         for g in gam:
@@ -493,7 +503,8 @@ def fig_norms(ctx):
         a.set_ylim(0.05, 20)
         a.set_xlim(lo, hi)
         a.set_xlabel("omega")
-        a.set_title(f"S_{L}: N_13(b_gamma(omega)) (float estimate); shaded: C^gamma, {src}")
+        a.set_title(f"S_{L}: N_13(b_gamma(omega)), float estimate")
+        a.text(0.01, 0.02, f"shaded: C^gamma ranges, {src}", transform=a.transAxes, fontsize=7)
         a.legend(loc="upper right", ncol=2)
         caps.append(f"S_{L}: {src}")
     fig.tight_layout()
