@@ -83,3 +83,18 @@ def test_bad_input():
     from subdivcert.families import dfh_tension
     with pytest.raises(SchemeError):
         holder_bounds(dfh_tension())
+
+
+@pytest.mark.parametrize("d", [1, 4, 5])
+def test_bspline_degree_d_exactly_d(d):
+    """Degree-d B-spline: C^(d-1) with Lipschitz (d-1)-th derivative, piecewise polynomial: exponent exactly d."""
+    r = holder_bounds(bspline(d), ell_max=4)
+    assert r.exact == str(d) and r.lower.value == r.upper.value == d
+
+
+def test_dd6_upper_closed_form():
+    """DD 6-point: literature value ~2.830 (Rioul 1992; Daubechies-Lagarias 1992).  We assert our certified
+    bracket and the exact eigenvalue behind the upper bound: 9/16, i.e. alpha <= 2 - log2(9/16) = 2.83007..."""
+    r = holder_bounds(deslauriers_dubuc(3), ell_max=10)
+    assert r.upper.lam_exact == Fraction(9, 16) and r.upper.closed_form == "2 - log2(9/16)"
+    assert r.lower.value < Fraction(28300, 10000) < r.upper.value <= Fraction(28301, 10000)
