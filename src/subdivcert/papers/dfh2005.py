@@ -29,6 +29,24 @@ What is proved and how (per claim, see :func:`produce` and the ``claims``):
 Norms are invariant under ``z -> 1/z`` and under shifts ``z^k`` (the residue
 classes are permuted), so mirrored/shifted printed symbols give the same norms;
 this is asserted where used.
+
+Findings (ledger rows ``differs``/``improved``; details in ``errata.md``):
+
+* §3 the printed symbol is ``a(1/z)`` (support [-3, 4]); eq. (1) itself gives
+  support [-4, 3] under the paper's convention (the printed b and b_w are
+  consistent with the mirrored symbol; all norms agree).
+* §3 ``b^[2]``: the ``z^-3`` coefficient is ``+596/1024``, printed ``-596``
+  (the printed coefficients would sum to -168, not 1024 b(1)^2 = 1024).
+* §4 ``phi_w(1/2)``: the printed formula has the w^3 and w^2 coefficients
+  swapped; ours is ``(-576w^3 + 448w^2 + 56w - 1)/(8(8w - 1))``, which the
+  paper's own table (0.071391 at w = 1/128) supports.
+* §4 the C^2 range extends beyond 1/48 (certified to 0.02090653 with l = 13);
+  at w = 1/48, l = 12 is minimal (N_11 >= 1 > N_12), as printed.
+* §5 R_H: n = 1 is exactly 2 (quadratic B-spline; the printed 1 is a weak
+  lower bound); n >= 7 our l <= 16 lower bounds exceed the printed ones; for
+  n = 2..5 the printed values need l = 19..21 (certified float enclosures);
+  every n is exactly C^k and not C^(k+1) (certified upper bound < k+1).
+* §3 Hölder of eq. (1): ``2.6773 <= alpha <= 2 - log2(9/16) = 2.83007...``.
 """
 from __future__ import annotations
 
