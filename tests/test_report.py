@@ -79,6 +79,14 @@ def test_hostile_ledger_text_compiles(tmp_path, capsys):
     _pdf_ok(pdf)
 
 
+def test_generated_table_with_unicode_compiles(tmp_path, capsys):
+    table = "\\begin{tabular}{ll}\nγ ≤ ω & ☃ \\\\\n\\end{tabular}\n"  # ☃ is unknown: shown as [U+2603]
+    rc, err, pdf = _build_from(tmp_path, capsys, {"clly2006_unicode.tex": table})
+    assert rc == 0, err
+    assert "U+2603" in err  # the warning names the unknown character
+    _pdf_ok(pdf)
+
+
 def test_latex_error_is_reported(tmp_path, capsys):
     broken = "\\begin{tabular}{ll}\n\\undefinedmacro & x \\\\\n\\end{tabular}\n"
     rc, err, _ = _build_from(tmp_path, capsys, {"dfh2005_broken.tex": broken})

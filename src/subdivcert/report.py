@@ -74,14 +74,31 @@ def tex_text(s) -> str:
     return re.sub(r"([/,;=])", r"\1\\allowbreak{}", s)
 
 
-def unicode_preamble() -> str:
-    """``\\DeclareUnicodeCharacter`` lines for the characters of :data:`UNICODE_TEX`."""
+def unicode_preamble(unknown=()) -> str:
+    """``\\DeclareUnicodeCharacter`` lines for the characters of :data:`UNICODE_TEX`,
+    and a visible marker ``[U+XXXX]`` for each character in ``unknown``."""
     lines = []
     for ch, tex in sorted(UNICODE_TEX.items()):
         if tex in ("-",):
             continue
         lines.append(r"\DeclareUnicodeCharacter{%04X}{\ensuremath{%s}}" % (ord(ch), tex))
+    for ch in sorted(set(unknown)):
+        lines.append(r"\DeclareUnicodeCharacter{%04X}{\textbf{[U+%04X]}}" % (ord(ch), ord(ch)))
     return "\n".join(lines) + "\n"
+
+
+# non-ASCII characters that utf8 inputenc with T1 fonts already typesets
+_INPUTENC_KNOWN = set(TEXT_UNICODE) | set("àâäçèéêëîïôöùûüÿñÀÂÄÇÈÉÊËÎÏÔÖÙÛÜŸÑß§°«»¡¿£")
+
+
+def unknown_characters(files) -> list[str]:
+    """Characters in ``files`` that neither inputenc nor :data:`UNICODE_TEX` knows."""
+    out = set()
+    for f in files:
+        for ch in Path(f).read_text(encoding="utf-8", errors="replace"):
+            if ord(ch) > 127 and ch not in UNICODE_TEX and ch not in _INPUTENC_KNOWN:
+                out.add(ch)
+    return sorted(out)
 
 
 # ------------------------------------------------------------------ ledger
@@ -192,8 +209,12 @@ def write_inputs(gen: Path, build: Path) -> list[str]:
         "tables_clly2006.tex": tables_tex(gen, "clly2006_"),
         "tables_core.tex": tables_tex(gen, "schemes"),
         "figures.tex": figures_tex(gen),
-        "unicode.tex": unicode_preamble(),
     }
+    unknown = unknown_characters(sorted(gen.glob("*.tex")))
+    if unknown:
+        print("subdivcert.report: warning: generated tables use characters LaTeX does not know, shown as [U+XXXX]: "
+              + " ".join(f"U+{ord(c):04X}" for c in unknown), file=sys.stderr)
+    files["unicode.tex"] = unicode_preamble(unknown)
     for name, text in files.items():
         atomic_write_text(build / name, text)
     return sorted(files)
