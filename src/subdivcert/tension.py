@@ -100,6 +100,7 @@ class _Problem:
         self.e = self.lo * (2 ** ell - 1)  # lowest exponent of b^[l]
         self.M = 2 ** ell
         self._cls: dict[int, "ClassPolys"] = {}
+        self.store = None
         self._mats: dict = {}
         self.b1abs = np.abs(np.array([float(c) for c in self.f1]))
         # a-priori constants (exact), see the module docstring
@@ -148,6 +149,10 @@ class _Problem:
         self.last_mid_sums = S  # estimate only: float class sums at the midpoint
         return upper, lower
 
+    # ---- float Taylor store: all coefficients as polynomials in x = (t - m0)/sigma
+    def build_store(self, m0: Fraction, sigma: Fraction) -> "_TaylorStore":
+        return _TaylorStore(self, m0, sigma)
+
     def float_classes(self, t: Fraction) -> np.ndarray:
         """Estimate only: float class sums at t."""
         bf = np.array([float(a + t * b) for a, b in zip(self.f0, self.f1)])
@@ -159,6 +164,105 @@ class _Problem:
             cp = class_polynomials(self, j)
             self._cls[j] = cp
         return cp
+
+
+class _TaylorStore:
+    """Float Taylor coefficients ``D[n, k]`` of every ``c_n(m0 + sigma x)`` with an a-priori error bound.
+
+    ``D`` is computed by ``c_l[k] = b(m0) c_{l-1}[k](z^2) + sigma b1 c_{l-1}[k-1](z^2)``;
+    the non-negative envelope chain ``A`` (same recursion with |.|) bounds the
+    rounding error: ``|D^ - D| <= theta A`` with ``1 + theta = ((1+u)(1+gamma_{2m+1}))^l``
+    (Higham §3.1), and ``A <= A^ / (1 - theta)``.  Re-centring at ``x0``
+    (``d'_k = sum_i binom(i,k) x0^(i-k) D_i``) is a float matrix product whose
+    error is bounded by ``2 gamma_64 (|D^| + E0) |T|`` plus the carried ``E0 |T|``.
+    The bound for ``[lo, hi]`` is the Taylor bound at a representable centre
+    ``m' = m0 + sigma x0`` with a radius covering ``[lo, hi]``; the checker's
+    Taylor bound at the true midpoint is never larger (monotonicity).
+    """
+
+    def __init__(self, prob: "_Problem", m0: Fraction, sigma: Fraction):
+        self.prob, self.m0, self.sigma = prob, m0, sigma
+        l = prob.ell
+        bm = np.array([float(a + m0 * b) for a, b in zip(prob.f0, prob.f1)])
+        bs = np.array([float(sigma * b) for b in prob.f1])
+        am = np.abs(bm) * (1 + 2.0 ** -50)
+        asg = np.abs(bs) * (1 + 2.0 ** -50)
+        D = [np.ones(1)] + [None] * l
+        A = [np.ones(1)] + [None] * l
+        n = 1
+        for lev in range(1, l + 1):
+            n2 = 2 * n - 1
+            newD, newA = [], []
+            for k in range(lev + 1):
+                acc = None
+                accA = None
+                for (src, srcA, ker, kerA) in ((k, k, bm, am), (k - 1, k - 1, bs, asg)):
+                    if 0 <= src < lev and D[src] is not None:
+                        u_ = np.zeros(n2); u_[::2] = D[src]
+                        v_ = np.zeros(n2); v_[::2] = A[src]
+                        c1 = np.convolve(u_, ker); c2 = np.convolve(v_, kerA)
+                        acc = c1 if acc is None else acc + c1
+                        accA = c2 if accA is None else accA + c2
+                newD.append(acc); newA.append(accA)
+            D = newD + [None] * (l - lev)
+            A = newA + [None] * (l - lev)
+            n = len(newD[0])
+        self.D = np.stack(D, axis=1)  # (n, l+1)
+        Aa = np.stack(A, axis=1)
+        if not (np.all(np.isfinite(self.D)) and np.all(np.isfinite(Aa))):
+            raise OverflowError("float overflow in the Taylor store")
+        m = prob.m
+        theta = ((1 + U) * (1 + norms._gamma(2 * m + 1))) ** l - 1
+        assert theta < Fraction(1, 2 ** 30)
+        self.E0 = Aa * (float(theta / (1 - theta)) * (1 + 2.0 ** -40))
+        self.g = float(norms._gamma(64)) * 2
+        self.B = np.abs(self.D) * self.g + self.E0
+        self.slack_rel = 1e-240 * float(np.abs(self.D).sum() + 1)
+        self.ncls = prob.M
+        K = -(-n // prob.M)
+        self.gK = float(norms._gamma(K + 1))
+        self.pad = (-n) % prob.M
+        self.slack = 2.0 ** -900 * n
+
+    def _recentre(self, lo: Fraction, hi: Fraction):
+        mid = (lo + hi) / 2
+        x0 = float((mid - self.m0) / self.sigma)
+        if abs(x0) < 1e-18:  # avoid subnormal powers (slow); the radius below covers the shift
+            x0 = 0.0
+        centre = self.m0 + self.sigma * Fraction(x0)
+        rad = max(abs(hi - centre), abs(lo - centre)) / self.sigma
+        rho = float(rad) * (1 + 2.0 ** -50)
+        l = self.prob.ell
+        T = np.zeros((l + 1, l + 1))
+        for i in range(l + 1):
+            for k in range(i + 1):
+                T[i, k] = math.comb(i, k) * x0 ** (i - k)
+        T[np.abs(T) < 1e-250] = 0.0  # dropped terms are < 1e-250 |D|: covered by the slack
+        aT = np.abs(T)
+        # einsum: no BLAS threads (they contend on small shared machines); same error bound
+        d = np.einsum("ij,jk->ik", self.D, T)
+        err = np.einsum("ij,jk->ik", self.B, aT) * (1 + self.g)
+        return d, err, rho
+
+    def _class_sum(self, v):
+        if self.pad:
+            v = np.concatenate([v, np.zeros(self.pad)])
+        s = v.reshape(-1, self.ncls).sum(axis=0)
+        return np.roll(s, self.prob.e % self.ncls)
+
+    def bounds(self, lo: Fraction, hi: Fraction):
+        """Per-class rigorous ``(upper, lower)`` float arrays over ``[lo, hi]``."""
+        d, err, rho = self._recentre(lo, hi)
+        l = self.prob.ell
+        rv = np.array([max(rho ** k, 1e-250) if rho > 0 else (1.0 if k == 0 else 0.0) for k in range(l + 1)]) * (1 + 2.0 ** -45)
+        tot = np.abs(d) + err
+        upn = np.einsum("ij,j->i", tot, rv)
+        tail = np.einsum("ij,j->i", tot[:, 1:], rv[1:])
+        lown = np.maximum(0.0, np.abs(d[:, 0]) - err[:, 0] - tail * (1 + 2.0 ** -45))
+        up = self._class_sum(upn) * (1 + 2.0 ** -40) / (1 - self.gK) + self.slack + self.slack_rel
+        lw = self._class_sum(lown) * (1 - 2.0 ** -40) / (1 + self.gK) - self.slack - self.slack_rel
+        self.last_mid_sums = self._class_sum(np.abs(d[:, 0]))
+        return up, lw
 
 
 @dataclass
@@ -477,10 +581,11 @@ def _short_bound(x: Fraction) -> Fraction:
 
 
 class _Node:
-    __slots__ = ("lo", "hi", "status", "bound", "hot", "nonhot")
+    __slots__ = ("lo", "hi", "status", "bound", "hot", "nonhot", "oc")
 
-    def __init__(self, lo, hi, hot=None, nonhot=None):
+    def __init__(self, lo, hi, hot=None, nonhot=None, oc=None):
         self.lo, self.hi = lo, hi
+        self.oc = oc
         self.status = None  # 'in' | 'out' | 'undecided'
         self.bound = None
         self.hot = hot
@@ -514,8 +619,18 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
         others = [u for j, u in zip(node.hot, ups) if u < 1]
         nonhot = max([Fraction(float(node.nonhot))] + others) if others else Fraction(float(node.nonhot))
         return _split(node, hot, nonhot)
+    if node.oc is not None:  # cheap first try: the outside class of the parent, exactly
+        lwj = prob.classes(node.oc).lower(lo, hi)
+        if lwj >= 1:
+            node.status, node.bound = "out", lwj
+            return []
     stats["ball_evals"] = stats.get("ball_evals", 0) + 1
-    up, lw = prob.ball(lo, hi)
+    if prob.store is not None:
+        up, lw = prob.store.bounds(lo, hi)
+        S = prob.store.last_mid_sums
+    else:
+        up, lw = prob.ball(lo, hi)
+        S = prob.last_mid_sums
     umax = float(up.max())
     if umax < 1:
         node.status, node.bound = "in", Fraction(umax)
@@ -524,22 +639,23 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
     if lmax >= 1:
         node.status, node.bound = "out", Fraction(lmax)
         return []
-    S = prob.last_mid_sums
+    oc = None
     if float(S.max()) > 1:  # the midpoint looks outside: try the exact one-class lower bound
         for j in np.argsort(-S)[:2]:
             lwj = prob.classes(int(j)).lower(lo, hi)
             if lwj >= 1:
                 node.status, node.bound = "out", lwj
                 return []
+        oc = int(np.argmax(S))
     hot_idx = np.nonzero(up >= 1)[0]
     if len(hot_idx) <= HOTMAX:
         rest = up.copy()
         rest[hot_idx] = 0
         return _split(node, [int(j) for j in hot_idx], Fraction(float(rest.max())))
-    return _split(node, None, None)
+    return _split(node, None, None, oc)
 
 
-def _split(node, hot, nonhot):
+def _split(node, hot, nonhot, oc=None):
     lo, hi = node.lo, node.hi
     w = hi - lo
     if w <= _tol(lo if abs(lo) > abs(hi) else hi) / 4:
@@ -548,11 +664,11 @@ def _split(node, hot, nonhot):
         return []
     mid = (lo + hi) / 2
     # nicer split points: a short dyadic-decimal near the middle
-    return [_Node(lo, mid, hot, nonhot), _Node(mid, hi, hot, nonhot)]
+    return [_Node(lo, mid, hot, nonhot, oc), _Node(mid, hi, hot, nonhot, oc)]
 
 
 def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[str], None]] = None,
-                  exact_ends: bool = True) -> RangeResult:
+                  exact_ends: bool = True, use_store: bool = True) -> RangeResult:
     """The set of t in ``window`` with ``(1+z)^(gamma+1) | a_t`` and ``N_l(b_gamma(t)) < 1``.
 
     Preconditions: ``family`` is a :class:`Family`, ``gamma >= 0``, ``ell >= 1``;
@@ -578,6 +694,10 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     if not wlo < whi:
         raise SchemeError("window must satisfy lo < hi")
     stats: dict = {}
+    if use_store:
+        half = (whi - wlo) / 2
+        sigma = Fraction(2) ** math.ceil(math.log2(half))
+        prob.store = prob.build_store((wlo + whi) / 2, sigma)
     todo = [_Node(wlo, whi)]
     leaves = []
     while todo:
