@@ -147,6 +147,14 @@ def _refuse_if_too_large(b, ell: int, exact: bool) -> None:
                                  f"{norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")
 
 
+def _show_exact(q: Fraction) -> str:
+    """``p/q = decimal`` for the terminal; a long rational is abbreviated (``--json`` has it in full)."""
+    r = fmt_rational(q)
+    if len(r) <= 40:
+        return f"{r} = {fmt_decimal(q, 15)}" if q.denominator != 1 else r
+    return f"{fmt_decimal(q, 15, 'down' if q > 0 else 'up')}... (truncated; an exact rational with a {len(str(q.denominator))}-digit denominator; --json prints it)"
+
+
 def _out(obj) -> None:
     sys.stdout.write(json_text(obj))
 
@@ -229,13 +237,13 @@ def cmd_analyze(args) -> int:
     print(f"symmetric        {'about ' + props['symmetric'] if props['symmetric'] else 'no'}")
     for r in norms_list:
         if r["certified"]:
-            print(f"gamma = {r['gamma']}        N_{r['ell']}(b_{r['gamma']}) = {r['norm']} = {r['norm_decimal']} < 1  (exact)")
+            print(f"gamma = {r['gamma']}        N_{r['ell']}(b_{r['gamma']}) = {_show_exact(Fraction(r['norm']))} < 1  (exact)")
         else:
             print(f"gamma = {r['gamma']}        not certified for ell <= {args.ell_max} (the test is sufficient only: unknown, not 'no')")
     if best is None:
         print("certified        no smoothness certified" + (" (no (1+z) factor)" if k == 0 else f" for ell <= {args.ell_max}"))
     else:
-        print(f"certified        C^{best.gamma}  by N_{best.ell}(b_{best.gamma}) = {best.norm} < 1 (Dyn 1992 Thm 3.4)")
+        print(f"certified        C^{best.gamma}  by N_{best.ell}(b_{best.gamma}) = {_show_exact(best.norm)} < 1 (Dyn 1992 Thm 3.4)")
     return EXIT_OK
 
 
@@ -284,7 +292,7 @@ def cmd_norm(args) -> int:
         return EXIT_OK
     name = f"N_{args.ell}(b_{args.gamma}) of {s.name}"
     if value is not None:
-        print(f"{name} = {value} = {fmt_decimal(value, 15)}  (exact; maximal class j = {j} mod 2^{args.ell})")
+        print(f"{name} = {_show_exact(value)}  (exact; maximal class j = {j} mod 2^{args.ell})")
     else:
         print(f"{name} in [{out['lo_decimal']}, {out['hi_decimal']}]  (certified enclosure, {tier} tier; use --exact for the rational)")
     verdict = {True: "< 1: C^%d certified" % args.gamma, False: ">= 1: not certified at this ell", None: "undecided by the enclosure (unknown); rerun with --exact"}[ltone]
