@@ -73,10 +73,14 @@ def test_hostile_ledger_text_compiles(tmp_path, capsys):
     nasty = r"50% of $x_1$ & #2 {a} \alpha ~ ^ γ ≤ ω ∈ ‖b‖ ∞ — “q” – ☃ é"
     rows = [["DFH2005", "N2", "§3, proof", nasty, "117/128", nasty, "reproduced", "certificates/x_y.json", nasty],
             ["CLLY2006", "t4-L20-C9", "Table 4", "an interval", "[.00000025, .00000031]", "(2.5e-7, 3.1e-7)", "differs", "", "N_13 = 1.0001"],
-            ["DFH2005", "weird id {x}", "§4", "unsafe id is only listed", "", "", "unverifiable", "", "why"]]
+            ["DFH2005", "weird id {x}", "§4", "unsafe id is only listed", "", "", "unverifiable", "", "why"],
+            ["core", "named-schemes", "generated/schemes.csv", "a paper without a section of its own", "", "", "reproduced", "", ""]]
     rc, err, pdf = _build_from(tmp_path, capsys, {"claims.csv": csv_text(COLUMNS, rows)})
     assert rc == 0, err
     _pdf_ok(pdf)
+    claims = (pdf.parent / "claims.tex").read_text()
+    assert r"\section{Other ledger rows}" in claims and "claimledger@core" in claims
+    assert "claim@dfh2005@N2@status" in claims
 
 
 def test_generated_table_with_unicode_compiles(tmp_path, capsys):

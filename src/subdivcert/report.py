@@ -7,7 +7,7 @@
    ``proofs/`` or ``generated/``):
 
    * ``claims.tex``: one macro per ledger row of ``generated/claims.csv``
-     (so ``\\claim{DFH2005}{N2}{...}{...}`` in the prose prints the published
+     (so ``\\claim{dfh2005}{N2}{...}{...}`` in the prose prints the published
      value, ours, the status and the evidence) and one ``longtable`` per paper
      with every claim and its status;
    * ``tables_<paper>.tex``: an ``\\input`` of every ``generated/<paper>_*.tex``
@@ -114,6 +114,7 @@ def paper_key(paper: str) -> str:
     return re.sub(r"[^a-z0-9]", "", paper.lower())
 
 
+PAPER_SECTIONS = ("dfh2005", "clly2006")  # the papers report.tex has a section for (by paper_key)
 _SAFE_ID = re.compile(r"^[A-Za-z0-9_=:./+\-]+$")
 
 
@@ -123,12 +124,13 @@ def claims_tex(rows: list[dict]) -> str:
     for r in rows:
         if not (_SAFE_ID.match(r.get("paper", "")) and _SAFE_ID.match(r.get("claim_id", ""))):
             continue  # still listed in the ledger table below
+        key = paper_key(r["paper"])
         for f in COLUMNS:
             if f in ("paper", "claim_id"):
                 continue
             out.append(r"\expandafter\def\csname claim@%s@%s@%s\endcsname{%s}"
-                       % (r["paper"], r["claim_id"], f, tex_text(r.get(f, "") or "")))
-        out.append(r"\expandafter\def\csname claim@%s@%s@known\endcsname{1}" % (r["paper"], r["claim_id"]))
+                       % (key, r["claim_id"], f, tex_text(r.get(f, "") or "")))
+        out.append(r"\expandafter\def\csname claim@%s@%s@known\endcsname{1}" % (key, r["claim_id"]))
     out.append(r"\makeatother")
     papers = sorted({r["paper"] for r in rows})
     # summary table
@@ -154,10 +156,17 @@ def claims_tex(rows: list[dict]) -> str:
                         % (tex_text(r["claim_id"]), tex_text(r["location"]), tex_text(r["statement"]),
                            tex_text(r["published"]), tex_text(r["ours"]), tex_text(r["status"])))
         body.append(r"\end{longtable}\endgroup")
-        out.append(r"\expandafter\def\csname claimledger@%s\endcsname{%%" % p)
+        out.append(r"\expandafter\def\csname claimledger@%s\endcsname{%%" % paper_key(p))
         out += body
         out.append("}")
-    out.append(r"\def\ledgerpapers{" + ",".join(papers) + "}")
+    # ledgers of papers the prose of report.tex does not have a section for
+    others = [p for p in papers if paper_key(p) not in PAPER_SECTIONS]
+    out.append(r"\newcommand{\otherledgers}{%")
+    if others:
+        out.append(r"\FloatBarrier\section{Other ledger rows}")
+    for p in others:
+        out.append(r"\subsection{Ledger: %s}\ledger{%s}" % (tex_text(p), paper_key(p)))
+    out.append("}")
     return "\n".join(out) + "\n"
 
 
