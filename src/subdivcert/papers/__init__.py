@@ -1,0 +1,1 @@
+"""One module per paper: its published values (transcribed as data, with provenance) and a claim ledger."""
