@@ -13,11 +13,13 @@ coefficient ``c``: with midpoints ``m, m'``, radii ``r, r'`` and ``δ = m' - m``
 sum_i |d_i| (|δ| + r')^i <= sum_i |d_i| r^i`` because ``|δ| + r' <= r``.  Sum
 over the class.  ∎
 
-So one full product over the hull of a run of consecutive cover entries gives
-per-class bounds ``U_j`` valid on every entry; only the "hot" classes with
-``U_j > bound`` are recomputed per entry, one class at a time (or the run is
-split and the hull recomputed, whichever is cheaper; timing only chooses the
-order of work, never the verdict).  An entry is rejected exactly when some
+So per-class upper bounds ``U_j`` of ``T_j`` over the hull of a run of
+consecutive cover entries (the envelope bound of
+:meth:`DifferenceFamily.envelope_upper`, which is ``>= T_j``, three cheap
+univariate products) are valid on every entry; only the "hot" classes with
+``U_j > bound`` are recomputed per entry, one class at a time, or the run is
+split and the hulls recomputed, whichever is cheaper.  Timing only chooses the
+order of work, never the verdict.  An entry is rejected exactly when some
 class has ``T_j > bound``, i.e. exactly when the contract rejects it.
 
 Outside entries ``[lo, hi, lbound]`` need one class j with
@@ -40,26 +42,25 @@ import bisect
 import time
 from fractions import Fraction
 
-from .expansion import DifferenceFamily, class_lower, class_upper
+from .expansion import DifferenceFamily, class_lower, class_upper, float_down
 from .result import Reject
 
 
 class CoverVerifier:
     def __init__(self, fam: DifferenceFamily):
         self.fam = fam
-        self.t_full = None  # seconds per full product (measured)
-        self.t_class = None  # seconds per class (measured)
-        self.n_full = 0
-        self.n_class = 0
+        self.t_env = None  # seconds per envelope (three univariate products), measured
+        self.t_class = None  # seconds per class, measured (running average)
+        self.n_env = self.n_class = self.n_full = 0
         self._good_outside: list[int] = []
 
     # ------------------------------------------------------------ timing
-    def _full(self, lo, hi):
+    def _envelope(self, lo, hi):
         t = time.perf_counter()
-        E = self.fam.expand((lo + hi) / 2, (hi - lo) / 2)
-        self.t_full = time.perf_counter() - t if self.t_full is None else self.t_full
-        self.n_full += 1
-        return E
+        U = self.fam.envelope_upper((lo + hi) / 2, (hi - lo) / 2)
+        self.t_env = time.perf_counter() - t if self.t_env is None else self.t_env
+        self.n_env += 1
+        return U
 
     def _class_up(self, j, lo, hi):
         t = time.perf_counter()
@@ -78,43 +79,56 @@ class CoverVerifier:
         lo, hi, bd = cover[i]
         raise Reject(f"{what}[{i}] = [{lo}, {hi}]: Taylor bound {float(tb):.17g} exceeds the claimed bound {bd}")
 
-    def _node(self, cover, items, U, what):
+    def _node(self, cover, items, U, what, refined=False):
+        """``U``: per-class upper bounds of ``T_j`` valid on every entry of ``items`` (or None)."""
         M = self.fam.M
-        if U is None:
-            hot = None
-            npairs = len(items) * M
-        else:
-            order = sorted(range(M), key=lambda j: -U[j])  # classes by decreasing U_j
-            neg = [-U[j] for j in order]  # increasing
-            # hot classes of entry i: the prefix of `order` with U_j > bound_i
-            hot = [order[:bisect.bisect_left(neg, -cover[i][2])] for i in items]
-            npairs = sum(len(h) for h in hot)
-        direct_ok = U is not None and (self.t_full is None or self.t_class is None
-                                       or npairs * self.t_class <= self.t_full)
-        if direct_ok:
+        lo, hi = cover[items[0]][0], cover[items[-1]][1]
+        if U is None or len(items) > 1:
+            V = self._envelope(lo, hi)  # upper bounds of T_j(hull) >= T_j(entry) (lemma)
+            U = V if U is None else [min(a, b) for a, b in zip(U, V)]
+        order = sorted(range(M), key=lambda j: -U[j])  # classes by decreasing U_j (floats rounded up)
+        neg = [-U[j] for j in order]  # increasing
+        # hot classes of entry i: the prefix of `order` with U_j > (bound_i rounded down); the
+        # others have T_j <= U_j <= bound_i exactly
+        hot = [order[:bisect.bisect_left(neg, -float_down(cover[i][2]))] for i in items]
+        npairs = sum(len(h) for h in hot)
+        if len(items) == 1 and not refined and npairs > 1 and npairs * (self.t_class or 1) > 2 * self.t_env:
+            V = self._envelope(lo, hi)  # the entry's own envelope: fewer hot classes
+            return self._node(cover, items, [min(a, b) for a, b in zip(U, V)], what, True)
+        if self.t_class is None and npairs:
+            i0 = next(k for k, h in enumerate(hot) if h)
+            self._class_up(hot[i0][0], *cover[items[i0]][:2])  # calibrate the per-class cost
+        # direct when cheap, or when a split cannot help much (few hot classes per entry)
+        direct = len(items) == 1 or npairs * (self.t_class or 0) <= 2 * self.t_env or npairs <= 4 * len(items)
+        if direct:
             for i, hs in zip(items, hot):
                 lo, hi, bd = cover[i]
+                if len(hs) * (self.t_class or 0) > 8 * self.t_env:  # cheaper: all classes at once
+                    self.n_full += 1
+                    tb = max(self.fam.expand((lo + hi) / 2, (hi - lo) / 2).upper_class_sums())
+                    if tb > bd:
+                        self._reject(cover, i, tb, what)
+                    continue
                 for j in hs:
                     tb = self._class_up(j, lo, hi)
                     if tb > bd:
                         self._reject(cover, i, tb, what)
             return
-        if len(items) == 1:
-            i = items[0]
-            lo, hi, bd = cover[i]
-            tb = max(self._full(lo, hi).upper_class_sums())
-            if tb > bd:
-                self._reject(cover, i, tb, what)
-            return
-        lo, hi = cover[items[0]][0], cover[items[-1]][1]
-        V = self._full(lo, hi).upper_class_sums()
-        if U is not None:
-            V = [min(a, b) for a, b in zip(U, V)]
-        if self.t_class is None:  # calibrate the per-class cost once
-            self._class_up(max(range(M), key=lambda j: V[j]), cover[items[0]][0], cover[items[0]][1])
         h = len(items) // 2
-        self._node(cover, items[:h], V, what)
-        self._node(cover, items[h:], V, what)
+        self._node(cover, items[:h], U, what)
+        self._node(cover, items[h:], U, what)
+
+    def others_below_one(self, lo, hi, skip) -> tuple[bool, int, Fraction]:
+        """Every class not in ``skip`` has Taylor bound < 1 on ``[lo, hi]`` (contract test;
+        the envelope only decides which classes need the exact per-class bound)."""
+        U = self._envelope(lo, hi)
+        for j in range(self.fam.M):
+            if j in skip or U[j] < 1:
+                continue
+            v = self._class_up(j, lo, hi)
+            if not v < 1:
+                return False, j, v
+        return True, -1, Fraction(0)
 
     # ----------------------------------------------------------- outside
     def verify_outside_all(self, outside: list[tuple[Fraction, Fraction, Fraction]]):
@@ -177,7 +191,8 @@ class CoverVerifier:
             if class_lower(self.fam, j, lo, hi) >= lb:
                 self._remember(j)
                 return True
-        low = self._full(lo, hi).lower_class_sums()
+        self.n_full += 1
+        low = self.fam.expand((lo + hi) / 2, (hi - lo) / 2).lower_class_sums()
         j = max(range(self.fam.M), key=lambda j: low[j])
         if low[j] >= lb:
             self._remember(j)

@@ -13,7 +13,7 @@ from fractions import Fraction
 
 from . import parse, symbol, tpoly
 from .cover import CoverVerifier
-from .expansion import DifferenceFamily, Expansion
+from .expansion import DifferenceFamily, class_rows
 from .result import CertificateFormatError, CheckResult, Reject
 
 MAX_ELL = 24
@@ -260,11 +260,11 @@ def _count_half_open(p, a, b, include_a, include_b):
     return n
 
 
-def _check_exact(fam: DifferenceFamily, ex, t_in, t_out, which, out, prm) -> str:
+def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, which, out, prm) -> str:
     """The exact-endpoint block of a bracket end; returns a description of the endpoint."""
     a, b = min(t_in, t_out), max(t_in, t_out)
-    E: Expansion = fam.expand((a + b) / 2, (b - a) / 2)
-    M = fam.M
+    c, r = (a + b) / 2, (b - a) / 2
+    M, L1 = fam.M, fam.ell + 1
     jd = parse.integer(parse.field(ex, "class", "exact"), "exact.class", 0, M - 1)
     cl = parse.field(ex, "classes", "exact")
     if not isinstance(cl, list):
@@ -279,24 +279,26 @@ def _check_exact(fam: DifferenceFamily, ex, t_in, t_out, which, out, prm) -> str
     if len(poly) < 2:
         raise Reject("exact.poly is constant")
     # target: N_j(c + r x) = poly(c + r x) + 1, coefficients in x times scale
-    c, r = E.c, E.r
     P = tpoly.taylor_shift(poly, c)
     P = [x * r ** k for k, x in enumerate(P)]
-    P = P + [Fraction(0)] * (E.L1 - len(P)) if len(P) <= E.L1 else P
-    if len(P) > E.L1:
+    if len(P) > L1:
         raise Reject(f"exact.poly has degree {len(poly) - 1} > l")
+    P = P + [Fraction(0)] * (L1 - len(P))
     P[0] += 1
-    target = [x * E.scale for x in P]
     for j in classes:
         sg = signs.get(str(j))
         if not isinstance(sg, list) or any(isinstance(s, bool) or s not in (-1, 0, 1) for s in sg):
             raise CertificateFormatError(f"exact.signs[{j}]: expected a list of -1/0/1")
-        idx = E.indices_of_class(j)
+        rows, scale = class_rows(fam, j, c, r)  # the class-j coefficients on the bracket, t = c + r x
+        target = [x * scale for x in P]
+        r0 = (j - fam.lowest) % M
+        idx = list(range(r0, fam.nz, M))  # ascending exponent
         if len(sg) != len(idx):
             raise Reject(f"exact.signs[{j}] has {len(sg)} entries; class {j} has {len(idx)} coefficients")
-        acc = [0] * E.L1
+        acc = [0] * L1
+        zero = [0] * L1
         for i, s in zip(idx, sg):
-            row = E.coeff(i)
+            row = rows.get(fam.lowest + i, zero)
             if s == 0:
                 if any(row):
                     raise Reject(f"class {j}: coefficient of z^{fam.lowest + i} is not identically zero (sign 0 claimed)")
@@ -305,16 +307,15 @@ def _check_exact(fam: DifferenceFamily, ex, t_in, t_out, which, out, prm) -> str
                 raise Reject(f"class {j}: the sign of the coefficient of z^{fam.lowest + i} is not fixed on the bracket")
             if (row[0] > 0) != (s > 0):
                 raise Reject(f"class {j}: the coefficient of z^{fam.lowest + i} has sign {-s}, not {s}, on the bracket")
-            for k in range(E.L1):
+            for k in range(L1):
                 acc[k] += s * row[k]
         if acc != target:
             raise Reject(f"class {j}: sum of signed coefficients minus 1 is not exact.poly")
     out.checked.append(f"{which} end: signs of the coefficients of classes {classes} fixed on the bracket; "
                        f"N_j - 1 == exact.poly (degree {len(poly) - 1}) exactly")
-    ups = E.upper_class_sums()
-    for j in range(M):
-        if j not in classes and not ups[j] < 1:
-            raise Reject(f"{which} end: class {j} is not proved < 1 on the bracket (Taylor bound {_dec(ups[j])})")
+    okb, jbad, vbad = ver.others_below_one(a, b, set(classes))
+    if not okb:
+        raise Reject(f"{which} end: class {jbad} is not proved < 1 on the bracket (Taylor bound {_dec(vbad)})")
     out.checked.append(f"{which} end: every other class < 1 on the bracket (Taylor bound)")
     if not tpoly.evaluate(poly, t_in) < 0:
         raise Reject(f"{which} end: exact.poly is not < 0 at t_in")
@@ -396,7 +397,7 @@ def _check_end(fam, ver, end, which, t_edge, window, out, prm, ell):
         out.checked.append(f"{which} end: bracket width <= 1e-12 max(1, |t|); N_{ell}(t_out) >= {_dec(Nout)} >= 1 exactly")
         desc = f"in [{_dec(min(t_in, t_out), 15)}, {_dec(max(t_in, t_out), 15)}] (bracket)"
         if "exact" in end:
-            desc = _check_exact(fam, end["exact"], t_in, t_out, which, out, prm) + " (exact)"
+            desc = _check_exact(fam, ver, end["exact"], t_in, t_out, which, out, prm) + " (exact)"
         return t_out, desc
     if typ == "degenerate":
         t0 = parse.rational(parse.field(end, "t0", which), f"{which}.t0")
@@ -411,34 +412,38 @@ def _check_end(fam, ver, end, which, t_edge, window, out, prm, ell):
             raise Reject(f"{which}: t0 {'+' if sgn < 0 else '-'} r is not the cover's {which} end {t_edge}")
         if not window[0] <= t0 <= window[1]:
             raise Reject(f"{which}: t0 = {t0} is outside the window")
-        _check_degenerate(fam, t0, r, -sgn, which, out, ell)
+        _check_degenerate(fam, ver, t0, r, -sgn, which, out, ell)
         return t0, f"{'(' if which == 'lower' else ')'}{t0} (degenerate, exact)"
     raise CertificateFormatError(f"{which}.type: unknown {typ!r}")
 
 
-def _check_degenerate(fam, t0, r, sigma, which, out, ell):
-    """``N(t0) == 1`` and ``N < 1`` on the punctured one-sided neighbourhood (contract, 'degenerate')."""
-    E = fam.expand(t0, r)  # x = s / r in [-1, 1]; the side is x*sigma in [0, 1]
-    M, L1 = fam.M, E.L1
-    q = [[0] * L1 for _ in range(M)]  # q'_{j,k} r^k * scale (sign of the side folded in)
-    for i in range(fam.nz):
-        row = E.coeff(i)
-        j = (fam.lowest + i) % M
-        Q = q[j]
-        if abs(row[0]) > sum(map(abs, row[1:])):
-            sg = 1 if row[0] > 0 else -1
-            Q[0] += abs(row[0])
-            for k in range(1, L1):
-                Q[k] += sg * row[k] * (sigma ** k)
-        else:
-            for k in range(L1):
-                Q[k] += abs(row[k])
-    S = E.scale
-    top = max(Q[0] for Q in q)
-    if top != S:
-        raise Reject(f"{which}: N_{ell}(t0) = {Fraction(top, S)}, not exactly 1")
-    for j in range(M):
-        Q = q[j]
+def _check_degenerate(fam, ver, t0, r, sigma, which, out, ell):
+    """``N(t0) == 1`` and ``N < 1`` on the punctured one-sided neighbourhood (contract, 'degenerate').
+
+    Per class j the contract forms ``Q_j`` from the expansion at t0 (x = s/r, the side is
+    ``sigma x in [0, 1]``).  A class whose envelope bound (``>=`` its plain Taylor bound
+    ``sum_n sum_k |D_{n,k}|``, which is ``>= q_0 + sum max(q'_k, 0)``) is < 1 passes the
+    contract's first alternative; the others are formed exactly, one class at a time.
+    """
+    N0 = fam.norm_at(t0)
+    if N0 != 1:
+        raise Reject(f"{which}: N_{ell}(t0) = {N0}, not exactly 1")
+    U = fam.envelope_upper(t0, r)
+    L1 = fam.ell + 1
+    for j in range(fam.M):
+        if U[j] < 1:
+            continue
+        rows, S = class_rows(fam, j, t0, r)
+        Q = [0] * L1
+        for row in rows.values():
+            if abs(row[0]) > sum(map(abs, row[1:])):
+                sg = 1 if row[0] > 0 else -1
+                Q[0] += abs(row[0])
+                for k in range(1, L1):
+                    Q[k] += sg * row[k] * (sigma ** k)
+            else:
+                for k in range(L1):
+                    Q[k] += abs(row[k])
         if Q[0] + sum(max(x, 0) for x in Q[1:]) < S:
             continue
         if Q[0] == S and Q[1] + sum(max(x, 0) for x in Q[2:]) < 0:
