@@ -296,31 +296,29 @@ def _class_polys(fam, gamma, ell):
     return {j: sorted(v, key=lambda t: t[0]) for j, v in out.items()}
 
 
-def _taylor_bound(cp, lo, hi):
+def _shifted_abs(cp, lo, hi):
+    """Per class, per coefficient: ``{k: |d_k|}`` of the Taylor expansion at the midpoint, and r."""
     m, r = (lo + hi) / 2, (hi - lo) / 2
-    best = F(0)
+    out = {}
     for j, items in cp.items():
-        s = F(0)
+        out[j] = []
         for _, p in items:
             q = sympy.Poly(p.as_expr().subs(W, sympy.Rational(m.numerator, m.denominator) + W), W)
-            for (k,), c in q.terms():
-                s += abs(F(int(c.p), int(c.q))) * r ** k
-        best = max(best, s)
-    return best
+            out[j].append({k: abs(F(int(c.p), int(c.q))) for (k,), c in q.terms()})
+    return out, r
+
+
+def _taylor_bound(cp, lo, hi):
+    """max_j sum_n sum_k |d_{n,k}| r^k: the contract's upper bound of N on [lo, hi]."""
+    d, r = _shifted_abs(cp, lo, hi)
+    return max(sum((v * r ** k for row in rows for k, v in row.items()), F(0)) for rows in d.values())
 
 
 def _taylor_lower(cp, lo, hi):
     """max_j sum_n max(0, |d_{n,0}| - sum_{k>=1} |d_{n,k}| r^k): a lower bound of N on [lo, hi]."""
-    m, r = (lo + hi) / 2, (hi - lo) / 2
-    best = F(0)
-    for j, items in cp.items():
-        s = F(0)
-        for _, p in items:
-            q = sympy.Poly(p.as_expr().subs(W, sympy.Rational(m.numerator, m.denominator) + W), W)
-            d = {k: abs(F(int(c.p), int(c.q))) for (k,), c in q.terms()}
-            s += max(F(0), d.get(0, F(0)) - sum(v * r ** k for k, v in d.items() if k))
-        best = max(best, s)
-    return best
+    d, r = _shifted_abs(cp, lo, hi)
+    return max(sum((max(F(0), row.get(0, F(0)) - sum(v * r ** k for k, v in row.items() if k)) for row in rows), F(0))
+               for rows in d.values())
 
 
 def _dec_bound(x):
@@ -603,22 +601,13 @@ def _always_included():
 BIG = 200_000  # bytes: larger certificates (long outside lists) take tens of seconds
 
 
-def test_generated_small_certificates_reprove():
-    """Every committed clly:L (L <= 4) / DFH certificate under 200 kB is re-proved in every run."""
-    paths = [p for p in _always_included() if p.stat().st_size < BIG]
+@pytest.mark.parametrize("big", [False, pytest.param(True, marks=pytest.mark.slow)], ids=["under-200kB", "large"])
+def test_generated_always_included_certificates_reprove(big):
+    """Every committed clly:L (L <= 4) / DFH certificate is re-proved: those under 200 kB in
+    every run, the large ones (long outside lists) in the slow tier."""
+    paths = [p for p in _always_included() if (p.stat().st_size >= BIG) == big]
     if not paths:
-        pytest.skip("no committed clly:L<=4 / DFH certificates yet")
-    for p in paths:
-        r = check_file(p)
-        assert r.ok, (p.name, r.reasons)
-
-
-@pytest.mark.slow
-def test_generated_large_small_L_certificates_reprove():
-    """The remaining (large) committed clly:L (L <= 4) / DFH certificates."""
-    paths = [p for p in _always_included() if p.stat().st_size >= BIG]
-    if not paths:
-        pytest.skip("no large committed clly:L<=4 / DFH certificates")
+        pytest.skip("no such committed certificates yet")
     for p in paths:
         r = check_file(p)
         assert r.ok, (p.name, r.reasons)

@@ -133,7 +133,10 @@ class CoverVerifier:
     # ----------------------------------------------------------- outside
     def verify_outside_all(self, outside: list[tuple[Fraction, Fraction, Fraction]]):
         """Index of the first outside entry that is not re-proved, or None (all re-proved)."""
-        order = sorted(range(len(outside)), key=lambda i: outside[i][0])
+        return self._runs(outside, sorted(range(len(outside)), key=lambda i: outside[i][0]))
+
+    def _runs(self, outside, order):
+        """Split the (sorted) entries into contiguous runs and re-prove each run."""
         runs, cur = [], []
         for i in order:
             if cur and outside[cur[-1]][1] != outside[i][0]:
@@ -165,19 +168,7 @@ class CoverVerifier:
                 if not self.verify_outside(*outside[i]):
                     return i
             return None
-        runs, cur = [], []
-        for i in rest:  # contiguous sub-runs of the remaining entries
-            if cur and outside[cur[-1]][1] != outside[i][0]:
-                runs.append(cur)
-                cur = []
-            cur.append(i)
-        if cur:
-            runs.append(cur)
-        for run in runs:
-            bad = self._out_node(outside, run)
-            if bad is not None:
-                return bad
-        return None
+        return self._runs(outside, rest)  # contiguous sub-runs of the remaining entries
 
     def verify_outside(self, lo: Fraction, hi: Fraction, lb: Fraction) -> bool:
         """True iff some class has Taylor lower bound >= lb on [lo, hi] (the contract's test)."""
