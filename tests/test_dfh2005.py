@@ -213,3 +213,10 @@ def test_eq1_lower_bound_reaches_published_with_l21():
     from subdivcert.holder import lower_bound
     lb = lower_bound(dfh_four_point(), ell_max=P.EQ1_ELL_EXT, gammas=[2])
     assert lb.value >= Fraction(267, 100) and lb.ell == 21
+
+
+def test_tight_scheme_only_linear_precision():
+    """§4: "its accuracy is only O(h^2)": quadratic/cubic reproduction only at w = 1/128 (exact, symbolic in w)."""
+    rep = P.reproduction_in_w()
+    assert rep["tau"] == sympy.Rational(-1, 2)
+    assert rep[1] == "all w" and rep[2] == [sympy.Rational(1, 128)] and rep[3] == [sympy.Rational(1, 128)] and rep[4] == []

@@ -892,6 +892,7 @@ def _tightness(ctx, add, shared=None):
               "the folded form uses the symmetry phi(-1/2-k) = phi(-1/2+k) (mask symmetric about -1/2); checked against the full 7-term sum"))
     # w*
     ws = wstar_exact(T)
+    _tight_scheme_claims(ctx, add, ws)
     best = ws["best"]
     ilo, ihi = best["isolating"]
     mp = best["poly"].as_expr()
@@ -952,6 +953,47 @@ def _tightness(ctx, add, shared=None):
              ["T", str(T)], ["wstar_poly", str(mp)], ["wstar_isolating", f"[{ilo}, {ihi}]"], ["wstar_30", digits30]]
     _write_table(ctx, "dfh2005_tightness", ["item", "ours", "published", "equal"], [r + [""] * (4 - len(r)) for r in rows],
                  "DFH §4 tightness: symbolic eigen-analysis and w*.")
+
+
+def reproduction_in_w() -> dict:
+    """Exact, symbolic in w: the degrees j for which one step of eq. (6) maps ``p(i - 1/2)`` to
+    ``p(i/2 - 1/4)`` for ``p = x^j``, as the set of w where it holds (SymPy: the defect is a polynomial in w and i)."""
+    fam = dfh_tension()
+    a = _coeff_dict(_fam_sym(fam))
+    tau = sympy.expand(sum(n * c for n, c in a.items()) / 2)
+    i, x = sympy.symbols("i x")
+    out = {"tau": tau}
+    for j in range(0, 5):
+        defect = []
+        for e in (0, 1):
+            lhs = sum(v * (i + sympy.Rational(e - m, 2) - R(1, 2)) ** j for m, v in a.items() if (e - m) % 2 == 0)
+            rhs = ((2 * i + e) / sympy.Integer(2) - R(1, 4)) ** j
+            defect += sympy.Poly(sympy.expand(lhs - rhs), i).all_coeffs()
+        defect = [sympy.expand(d) for d in defect if sympy.expand(d) != 0]
+        if not defect:
+            out[j] = "all w"
+        else:
+            sols = sympy.solve(defect, W, dict=True)
+            out[j] = [sympy.nsimplify(sd[W]) for sd in sols] if sols else []
+    return out
+
+
+def _tight_scheme_claims(ctx, add, ws):
+    """§4: 'Like the scheme (1), it has support size 7, but its accuracy is only O(h^2) as for Chaikin's scheme.'"""
+    rep = reproduction_in_w()
+    ok = rep["tau"] == R(-1, 2) and rep[0] == "all w" and rep[1] == "all w" and rep[2] == [R(1, 128)] and rep[3] == [R(1, 128)] and rep[4] == []
+    wq = Fraction(1372292920876826, 10 ** 17)  # a rational next to w* for the illustration (w* itself is irrational)
+    st = convergence_study(dfh_tension().at(wq), "sin", ks=(2, 3, 4, 5, 6), tau=Fraction(-1, 2), expected_order=2)
+    ctx.write_text("dfh2005_tight_convergence.csv", csv_text(st.csv_header, st.rows()))
+    ctx.write_text("dfh2005_tight_convergence.tex", latex_table(["h", "max error (estimate)", "local order (estimate)"],
+                                                                [[r[4], r[6], r[7]] for r in st.rows()],
+                                                                caption="DFH §4: the tight scheme (w = 0.01372292920876826, next to w*) has order 2 (estimates).",
+                                                                label="tab:dfh2005-tight-convergence"))
+    add(Claim(PAPER, "tight-order", "§4, p. 6", "the tight scheme has support size 7 and accuracy only O(h^2)", "support size 7; O(h^2)",
+              f"support [-4, 3] (size 7) for every w != 0; reproduction (tau = -1/2) of x^0, x^1 for all w, of x^2 and x^3 only at w = {rep[2]}, of x^4 never: "
+              f"so order 2 at w* (irrational, != 1/128); fitted order {st.fitted_order:.3f} at w = {wq} [estimate]",
+              "reproduced" if ok and abs(st.fitted_order - 2) < 0.05 else "differs", "dfh2005_tight_convergence.csv",
+              "exact: the step-identity defect for x^j is a polynomial in (i, w); its coefficients vanish simultaneously only at the listed w"))
 
 
 def _six(x: Fraction) -> str:
