@@ -500,9 +500,11 @@ def check_range(obj, out):
     if not comps:
         out.claim = f"{nm}, C^{gamma} at l = {ell}: a range certificate with no component (nothing claimed inside)"
         return
+    und = obj.get("undecided") or []
     out.claim = (f"{nm}: N_{ell}(b_{gamma}({prm})) < 1, hence C^{gamma}, for {prm} in each of {len(comps)} component(s) "
                  f"inside the window [{window[0]}, {window[1]}]: " + "; ".join(descs)
-                 + f" ({ncov} cover intervals); the ends are maximal (just outside, N_{ell} >= 1)")
+                 + f" ({ncov} cover intervals); the ends are maximal (just outside, N_{ell} >= 1)"
+                 + (f"; {len(und) if isinstance(und, list) else '?'} undecided pieces are not claimed" if und else ""))
 
 
 def check_empty(obj, out):
