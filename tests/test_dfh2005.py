@@ -220,3 +220,11 @@ def test_tight_scheme_only_linear_precision():
     rep = P.reproduction_in_w()
     assert rep["tau"] == sympy.Rational(-1, 2)
     assert rep[1] == "all w" and rep[2] == [sympy.Rational(1, 128)] and rep[3] == [sympy.Rational(1, 128)] and rep[4] == []
+
+
+def test_comparison_claims(tmp_path):
+    """§1/§4/§6: DD 4-point C^1 (not C^2), order 4, support [-3, 3]; Chaikin C^1; support sizes 4n-1 vs 4n-2."""
+    from subdivcert.reproduce import Context
+    out = []
+    P._comparisons(Context(tmp_path), out.append)
+    assert [c.status for c in out] == ["reproduced"] * 3

@@ -375,6 +375,7 @@ def produce(ctx) -> list[Claim]:
     _tightness(ctx, add, shared)
     ctx.progress("[dfh2005] §5")
     _sec5(ctx, add, shared)
+    _comparisons(ctx, add)
     return claims
 
 
@@ -994,6 +995,35 @@ def _tight_scheme_claims(ctx, add, ws):
               f"so order 2 at w* (irrational, != 1/128); fitted order {st.fitted_order:.3f} at w = {wq} [estimate]",
               "reproduced" if ok and abs(st.fitted_order - 2) < 0.05 else "differs", "dfh2005_tight_convergence.csv",
               "exact: the step-identity defect for x^j is a polynomial in (i, w); its coefficients vanish simultaneously only at the listed w"))
+
+
+def _comparisons(ctx, add):
+    """§1/§6: the statements about the classical (DD) four-point scheme, Chaikin, and the DD 2n-point supports."""
+    from ..families import deslauriers_dubuc
+
+    dd4 = deslauriers_dubuc(2)
+    c1 = certify_smoothness(dd4, 1, 8)
+    hb = holder_bounds(dd4, ell_max=8)
+    not_c2 = hb.upper is not None and hb.upper.boundary and hb.upper.gamma == 1
+    rd = reproduction_degree(dd4)
+    if c1 is not None:
+        ctx.write_json(_cert_path("dd4_C1"), c1.record())
+    add(Claim(PAPER, "dd4-classical", "§1", "the classical four-point scheme (DGL w = 1/16) is C^1, has approximation order 4 and support [-3, 3]",
+              "C^1; order 4; support [-3, 3]",
+              f"C^1 (N_{c1.ell}(b_1) = {c1.norm}) and not C^2 (Hölder upper bound 2, boundary eigenvalue argument); reproduction degree {rd}; "
+              f"support [{dd4.support[0]}, {dd4.support[1]}]" if c1 else "C^1 not certified",
+              "reproduced" if c1 is not None and rd == 3 and dd4.support == (-3, 3) and not_c2 else "differs", _cert_path("dd4_C1")))
+    ch = chaikin()
+    cc = certify_smoothness(ch, 1, 4)
+    if cc is not None:
+        ctx.write_json(_cert_path("chaikin_C1"), cc.record())
+    add(Claim(PAPER, "chaikin-C1", "§4", "Chaikin's scheme generates a C^1 quadratic spline", "C^1",
+              f"C^1 (N_{cc.ell}(b_1) = {cc.norm}); the mask is (1+z)^3/4 shifted: the quadratic B-spline" if cc else "not certified",
+              "reproduced" if cc is not None and ch.symbol == Laurent.one_plus_z(3).shift(-2) * Fraction(1, 4) else "differs", _cert_path("chaikin_C1")))
+    sizes = [(n, dfh_2n_point(n).support, deslauriers_dubuc(n).support) for n in range(1, 11)]
+    ok = all(a[1] - a[0] == 4 * n - 1 and b[1] - b[0] == 4 * n - 2 for n, a, b in sizes)
+    add(Claim(PAPER, "support-sizes", "§6", "support size 4n - 1 (DFH 2n-point) vs 4n - 2 (DD 2n-point)", "4n-1 vs 4n-2",
+              "; ".join(f"n={n}: {a[1] - a[0]} vs {b[1] - b[0]}" for n, a, b in sizes), "reproduced" if ok else "differs", "dfh2005_sec5.csv"))
 
 
 def _six(x: Fraction) -> str:
