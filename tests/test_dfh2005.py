@@ -155,6 +155,8 @@ def test_2n_point_properties(n):
     pub = Fraction(P.PUB_RH[n])
     if n == 1:  # Chaikin = quadratic B-spline: exactly 2 (the printed 1 is a weak lower bound: `improved`)
         assert hb.exact == "2" and hb.lower.value == hb.upper.value == 2
+    elif n == 2:  # exact: 2 - log2(9/16) = 2.83007 > 2.67 (`improved`); norms alone with l <= 16: 2.6357 < 2.67
+        assert hb.exact == "2 - log2(9/16)" and r["lb16"].value < pub < hb.lower.value
     else:  # with l <= 16 the printed value is inside our certified interval; ours asserted
         assert hb.lower.value < pub < hb.upper.value
         assert hb.upper.value < hb.lower.gamma + 1  # the class is exactly C^gamma

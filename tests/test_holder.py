@@ -41,9 +41,27 @@ def test_dfh_bounds_bracket_and_consistent():
     lo, hi = r.lower.value, r.upper.value
     assert lo < hi
     assert r.lower.gamma == 2 and r.upper.gamma == 2
-    # our certified numbers (regression; the proof is in the code): 2.6357 <= alpha <= 2.8301
-    assert Fraction(26357, 10000) <= lo and hi <= Fraction(28302, 10000)
+    # ours: exactly 2 - log2(9/16) = 6 - 2 log2 3 = 2.830075 (upper: eigenvalue 9/16 of B_0; lower: invariant polytope)
+    assert r.exact == "2 - log2(9/16)" and r.lower.method == "polytope" and r.lower.norm_bound == Fraction(9, 16)
+    assert Fraction(28300, 10000) <= lo < 2 + math.log2(16 / 9) < hi <= Fraction(28301, 10000)
     assert hi >= Fraction(267, 100)  # the published lower bound is not contradicted
+    # norms alone (l <= 16) give 2.6357
+    assert holder.lower_bound(dfh_four_point(), 16).value == Fraction(26357, 10000)
+
+
+def test_invariant_polytope_is_invariant():
+    """Re-verify the DFH polytope: every B_e v / (9/16) has an exact representation with sum |mu| <= 1."""
+    tr = transition_matrices(dfh_four_point(), 2, 1)
+    V = holder.invariant_polytope(tr, Fraction(9, 16))
+    assert V is not None and holder._mat(V).rank() == tr.dim
+    for v in V:
+        for B in tr.B:
+            x = [sum(holder.to_fraction(B[i, j]) * v[j] for j in range(tr.dim)) * Fraction(16, 9) for i in range(tr.dim)]
+            mu = holder._gauge_certificate(V, x)
+            assert sum(abs(m) for m in mu) <= 1
+            assert all(sum(mu[k] * V[k][i] for k in range(len(V))) == x[i] for i in range(tr.dim))
+    # and no polytope exists below the spectral radius: rho = 1/2 < 9/16 must fail
+    assert holder.invariant_polytope(tr, Fraction(1, 2), max_vertices=12) is None
 
 
 def test_transition_matrices_match_norm():
@@ -92,9 +110,11 @@ def test_bspline_degree_d_exactly_d(d):
     assert r.exact == str(d) and r.lower.value == r.upper.value == d
 
 
+@pytest.mark.slow
 def test_dd6_upper_closed_form():
-    """DD 6-point: literature value ~2.830 (Rioul 1992; Daubechies-Lagarias 1992).  We assert our certified
-    bracket and the exact eigenvalue behind the upper bound: 9/16, i.e. alpha <= 2 - log2(9/16) = 2.83007..."""
+    """DD 6-point: literature value ~2.830 (Rioul 1992; Daubechies-Lagarias 1992).  Ours: exactly
+    2 - log2(9/16) = 2.83007... (eigenvalue 9/16 above, invariant polytope below)."""
     r = holder_bounds(deslauriers_dubuc(3), ell_max=10)
     assert r.upper.lam_exact == Fraction(9, 16) and r.upper.closed_form == "2 - log2(9/16)"
-    assert r.lower.value < Fraction(28300, 10000) < r.upper.value <= Fraction(28301, 10000)
+    assert r.lower.value <= Fraction(28300, 10000) < r.upper.value <= Fraction(28301, 10000)
+    assert r.exact == "2 - log2(9/16)"  # exact, via the invariant polytope (~25 s)

@@ -71,6 +71,20 @@ argument needs is *checked exactly*, not assumed)
     ``2^(p |w|) |lambda|_lo^s >= 1`` checked in exact integer arithmetic.
     The *search* for a good word is float (numpy) — a speed-up only.
 
+Exact values from an invariant polytope (Guglielmi–Protasov polytope
+algorithm; :func:`invariant_polytope`)
+    When the upper bound comes from a *rational* eigenvalue ``lambda`` of a
+    single transition matrix, we try to prove that ``rho = |lambda|`` is the
+    joint spectral radius of the two-letter system on ``[0, 1]`` (``L = 1``):
+    a polytope ``P = absconv(V)`` spanning R^dim with ``B_e V subset rho P``
+    (every inclusion certified by exact coefficients ``mu``, ``sum |mu| <= 1``,
+    from an exact simplex) makes the gauge of P an operator norm with
+    ``||B_e|| <= rho``.  Every level-k window of ``d^k`` is ``B_w`` applied to a
+    level-0 window, so ``|d^k| <= C rho^k`` and the lower-bound argument above
+    gives ``alpha >= gamma + min(1, -log2 rho)``: with the upper bound, the
+    exponent is exactly ``gamma - log2 rho`` (DFH eq. (1) and DD 6-point:
+    ``2 - log2(9/16)``).
+
 Where a hypothesis fails or is undecided the upper bound is ``None``
 ("unknown"), never a guess.  ``exact`` is a closed form when the two real
 numbers behind ``lower`` and ``upper`` are provably equal (both ``gamma + 1``,
@@ -78,7 +92,8 @@ or ``N_l^|w| == |lambda|^l`` exactly with rational lambda).
 
 Public API: :func:`holder_bounds` -> :class:`HolderResult` (``.lower``,
 ``.upper``, ``.exact``, ``.record()``); :func:`lower_bound`,
-:func:`upper_bound`, :func:`transition_matrices`, :func:`injective`.
+:func:`upper_bound`, :func:`transition_matrices`, :func:`injective`,
+:func:`invariant_polytope`, :func:`arb_interval`.
 """
 from __future__ import annotations
 
@@ -102,6 +117,10 @@ DENOM = 10 ** 4  # the rational bounds are gamma + p/DENOM
 
 THEOREM_LOWER = ("Rioul 1992 / Dyn-Levin 2002 §4 (Cor. 4.11): N_l(b_gamma) < 1 implies C^gamma and "
                  "alpha >= gamma + min(1, -log2(N_l(b_gamma))/l)")
+THEOREM_POLYTOPE = ("lower bound from the joint spectral radius of the transition matrices B_0, B_1 on [0, 1] "
+                    "(every level-k window of d^k = 2^(gamma k) Delta^(gamma+1) f^k is B_w of a level-0 window): an invariant "
+                    "polytope P = absconv(V) with B_e V subset rho P (exact LP certificates) gives |d^k| <= C rho^k, hence "
+                    "alpha >= gamma + min(1, -log2 rho) by the same telescoping argument as the norm bound")
 THEOREM_UPPER = ("Daubechies-Lagarias 1992 / Rioul 1992, argument made explicit in subdivcert.holder: "
                  "if S is C^gamma and u -> g_u^(gamma) is injective mod constants on [0,L] (checked exactly), then "
                  "alpha <= gamma - log2|lambda|/|w| for every eigenvalue lambda of a product B_w of transition matrices "
@@ -212,12 +231,17 @@ class LowerBound:
     norm_bound: Fraction  # proved N_ell(b_gamma) <= norm_bound < 1
     norm_exact: Optional[Fraction]  # the exact norm when computed
     capped: bool  # -log2(N)/ell >= 1 so the bound is gamma + 1
+    method: str = "norm"  # "norm": N_ell(b_gamma); "polytope": an invariant polytope norm of the transition matrices (ell = 1, norm_bound = rho)
+    polytope: Optional[tuple] = None  # the vertices (rational vectors) when method == "polytope"
 
     def record(self) -> dict:
-        return {"value": fmt_rational(self.value), "value_decimal": fmt_decimal(self.value, 6, "down"), "gamma": self.gamma,
-                "ell": self.ell, "norm_bound": fmt_rational(self.norm_bound),
-                "norm_exact": None if self.norm_exact is None else fmt_rational(self.norm_exact), "capped": self.capped,
-                "theorem": THEOREM_LOWER}
+        d = {"value": fmt_rational(self.value), "value_decimal": fmt_decimal(self.value, 6, "down"), "gamma": self.gamma,
+             "ell": self.ell, "norm_bound": fmt_rational(self.norm_bound),
+             "norm_exact": None if self.norm_exact is None else fmt_rational(self.norm_exact), "capped": self.capped,
+             "method": self.method, "theorem": THEOREM_LOWER if self.method == "norm" else THEOREM_POLYTOPE}
+        if self.polytope is not None:
+            d["polytope_vertices"] = [[fmt_rational(x) for x in v] for v in self.polytope]
+        return d
 
 
 def _norm_estimates(b, ell_max: int) -> list[float]:
@@ -548,6 +572,138 @@ def upper_bound(scheme: Scheme, gamma: int, max_word: int = 6, L: int = 2, certi
     return best, "ok"
 
 
+# ------------------------------------------------------------------ invariant polytope (exact)
+def _simplex_min(A, b, c):
+    """``min c.y`` s.t. ``A y = b``, ``y >= 0`` in exact Fractions (two-phase simplex, Bland's rule).
+
+    Returns ``(value, y)`` or None when infeasible.  Small dense problems only.
+    """
+    m, n = len(A), len(A[0])
+    A = [[Fraction(x) for x in row] for row in A]
+    b = [Fraction(x) for x in b]
+    for i in range(m):
+        if b[i] < 0:
+            A[i] = [-x for x in A[i]]
+            b[i] = -b[i]
+    T = [A[i] + [Fraction(int(j == i)) for j in range(m)] + [b[i]] for i in range(m)]
+    basis = [n + i for i in range(m)]
+    N = n + m
+
+    def pivot(r, col):
+        pv = T[r][col]
+        T[r] = [x / pv for x in T[r]]
+        for i in range(m):
+            if i != r and T[i][col] != 0:
+                f = T[i][col]
+                T[i] = [a - f * bb for a, bb in zip(T[i], T[r])]
+        basis[r] = col
+
+    def run(cost, ncols):
+        while True:
+            cb = [cost[basis[i]] for i in range(m)]
+            enter = next((j for j in range(ncols) if j not in basis
+                          and cost[j] - sum(cb[i] * T[i][j] for i in range(m)) < 0), None)
+            if enter is None:
+                return
+            best = None
+            for i in range(m):
+                if T[i][enter] > 0:
+                    ratio = T[i][-1] / T[i][enter]
+                    if best is None or ratio < best[0] or (ratio == best[0] and basis[i] < basis[best[1]]):
+                        best = (ratio, i)
+            if best is None:  # pragma: no cover - the gauge LP is bounded below by 0
+                raise ValueError("unbounded LP")
+            pivot(best[1], enter)
+
+    run([Fraction(0)] * n + [Fraction(1)] * m, N)
+    if any(basis[i] >= n and T[i][-1] != 0 for i in range(m)):
+        return None
+    for i in range(m):
+        if basis[i] >= n:
+            j = next((j for j in range(n) if T[i][j] != 0), None)
+            if j is not None:
+                pivot(i, j)
+    run([Fraction(x) for x in c] + [Fraction(0)] * m, n)
+    y = [Fraction(0)] * n
+    for i in range(m):
+        if basis[i] < n:
+            y[basis[i]] = T[i][-1]
+    return sum(ci * yi for ci, yi in zip(c, y)), y
+
+
+def _gauge_certificate(V: list, x: list) -> Optional[list]:
+    """Exact ``mu`` with ``x = sum mu_j V_j`` and minimal ``sum |mu_j|`` (None if x is not in the span)."""
+    d, k = len(x), len(V)
+    A = [[V[j][i] for j in range(k)] + [-V[j][i] for j in range(k)] for i in range(d)]
+    r = _simplex_min(A, x, [1] * (2 * k))
+    if r is None:
+        return None
+    y = r[1]
+    return [y[j] - y[k + j] for j in range(k)]
+
+
+def invariant_polytope(tr: Transition, rho: Fraction, max_vertices: int = 40) -> Optional[list]:
+    """Vertices V of a polytope ``P = absconv(V)`` spanning R^dim with ``B_e v in rho P`` for all e, v (exact), or None.
+
+    The polytope algorithm (Guglielmi–Protasov): start from the eigenvectors
+    of the letters for the eigenvalue ``rho`` (rational, exact null spaces),
+    add ``B_e v / rho`` whenever it is outside the current polytope (exact LP).
+    Termination proves ``JSR({B_e}) <= rho`` (the gauge of P is an operator
+    norm with ``||B_e|| <= rho``).  Every inclusion is re-verified from its
+    exact coefficients before returning.  None ("unknown") if no invariant
+    polytope is found within ``max_vertices``.
+    """
+    n = tr.dim
+    Bs = [[[to_fraction(B[i, j]) for j in range(n)] for i in range(n)] for B in tr.B]
+    lamI = flint.fmpq_mat(n, n, [to_fmpq(rho if i == j else 0) for i in range(n) for j in range(n)])
+    V: list = []
+    for B in tr.B:
+        for v in _nullspace(B - lamI):
+            if not V or _gauge_certificate(V, v) is None:
+                V.append(v)
+    for B in tr.B:  # -rho eigenvectors too
+        for v in _nullspace(B + lamI):
+            if not V or _gauge_certificate(V, v) is None:
+                V.append(v)
+    if not V:
+        return None
+    todo = list(V)
+    while todo:
+        v = todo.pop(0)
+        for B in Bs:
+            x = [sum(B[i][j] * v[j] for j in range(n)) / rho for i in range(n)]
+            mu = _gauge_certificate(V, x)
+            if mu is None or sum(abs(t) for t in mu) > 1:
+                V.append(x)
+                todo.append(x)
+                if len(V) > max_vertices:
+                    return None
+    if _mat(V).rank() != n:
+        return None  # the gauge is not a norm on R^n
+    for v in V:  # re-verify every inclusion exactly
+        for B in Bs:
+            x = [sum(B[i][j] * v[j] for j in range(n)) / rho for i in range(n)]
+            mu = _gauge_certificate(V, x)
+            if mu is None or sum(abs(t) for t in mu) > 1 or any(sum(mu[j] * V[j][i] for j in range(len(V))) != x[i] for i in range(n)):
+                return None
+    return V
+
+
+def _polytope_lower(scheme: Scheme, ub: "UpperBound") -> Optional[LowerBound]:
+    """When the upper bound comes from a rational eigenvalue of a single letter, try to prove JSR = |lambda| (L = 1 system)."""
+    if ub is None or ub.boundary or ub.lam_exact is None or len(ub.word) != 1:
+        return None
+    rho = abs(ub.lam_exact)
+    tr1 = transition_matrices(scheme, ub.gamma, 1)
+    if tr1.dim == 0:
+        return None
+    V = invariant_polytope(tr1, rho)
+    if V is None:
+        return None
+    beta = _rational_below_log_ratio(rho, 1)
+    return LowerBound(ub.gamma + min(Fraction(1), beta), ub.gamma, 1, rho, None, beta >= 1, "polytope", tuple(tuple(v) for v in V))
+
+
 # ------------------------------------------------------------------ result
 @dataclass(frozen=True)
 class HolderResult:
@@ -612,4 +768,9 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
     if ub is not None and lb.value > ub.value:  # pragma: no cover - would be a bug in a theorem's implementation
         raise AssertionError(f"{scheme.name}: certified lower {lb.value} > certified upper {ub.value}")
     exact = _exact_form(lb, ub) if ub is not None else None
+    if exact is None and ub is not None:
+        pl = _polytope_lower(scheme, ub)
+        if pl is not None and pl.value >= lb.value:
+            lb = pl
+            exact = ub.closed_form  # both bounds are the real number gamma - log2|lambda|
     return HolderResult(scheme, lb, ub, reason, exact)

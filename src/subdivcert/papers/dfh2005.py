@@ -43,10 +43,14 @@ Findings (ledger rows ``differs``/``improved``; details in ``errata.md``):
 * §4 the C^2 range extends beyond 1/48 (certified to 0.02090653 with l = 13);
   at w = 1/48, l = 12 is minimal (N_11 >= 1 > N_12), as printed.
 * §5 R_H: n = 1 is exactly 2 (quadratic B-spline; the printed 1 is a weak
-  lower bound); n >= 7 our l <= 16 lower bounds exceed the printed ones; for
-  n = 2..5 the printed values need l = 19..21 (certified float enclosures);
+  lower bound), n = 2 exactly 2 - log2(9/16); n >= 7 our l <= 16 lower bounds
+  exceed the printed ones; for n = 3..5 the printed values need l = 19
+  (certified float enclosures);
   every n is exactly C^k and not C^(k+1) (certified upper bound < k+1).
-* §3 Hölder of eq. (1): ``2.6773 <= alpha <= 2 - log2(9/16) = 2.83007...``.
+* §3 Hölder of eq. (1): exactly ``2 - log2(9/16) = 6 - 2 log2 3 = 2.830075...``
+  (upper: the eigenvalue 9/16 of one transition matrix; lower: an invariant
+  polytope proving the joint spectral radius is 9/16); norms alone reach the
+  printed 2.67 only at l = 21.
 """
 from __future__ import annotations
 
@@ -460,37 +464,51 @@ def _sec23(ctx, add, shared):
               "reproduced" if abs(fo - 4) < 0.05 else "differs", "dfh2005_convergence.csv"))
     # Hölder of eq. (1)
     hb = holder_bounds(s)
-    ext = lower_bound(s, ell_max=EQ1_ELL_EXT, gammas=[2])  # beyond the l <= 16 of the §5 table: b is short
+    lb16 = lower_bound(s, 16)  # the norm-only bound of the §5 table
+    ext = lower_bound(s, ell_max=EQ1_ELL_EXT, gammas=[2])  # norms beyond l = 16: b is short
     ctx.write_json("certificates/dfh2005/holder_eq1_lower.json",
-                   _smooth_or_bound_cert(s, hb.lower, f"DFH eq. (1) Hölder lower bound {hb.lower.value}"))
+                   _smooth_or_bound_cert(s, lb16, f"DFH eq. (1) Hölder lower bound {lb16.value} from N_{lb16.ell}"))
     rec = hb.record()
-    rec["lower_extended"] = ext.record() if ext is not None else None
+    rec["lower_norm_l16"] = lb16.record()
+    rec["lower_norm_extended"] = ext.record() if ext is not None else None
     ctx.write_text("dfh2005_holder_eq1.json", _json(rec))
     lo, hi = hb.lower.value, hb.upper.value
-    best_lo = max(lo, ext.value) if ext is not None else lo
     shared["eq1_ext"] = ext
     pub = Fraction(PUB_HOLDER_EQ1)
-    if best_lo >= pub:
+    exact_txt = (f"exact: alpha = {hb.exact} = 6 - 2 log2(3) = {closed_form_decimal(hb.upper, 15)}..." if hb.exact else
+                 f"certified {fmt_decimal(lo, 5, 'down')} <= alpha <= {fmt_decimal(hi, 5, 'up')}")
+    if hb.exact is not None and hi >= pub:
+        status = "improved"
+    elif lo >= pub or (ext is not None and ext.value >= pub):
         status = "reproduced"
     elif hi < pub:
         status = "differs"
     else:
         status = "unverifiable"
     add(Claim(PAPER, "holder-eq1", "§3, after Thm 1", "Hölder regularity of eq. (1) is at least 2.67", "at least 2.67",
-              f"certified {fmt_decimal(best_lo, 5, 'down')} <= alpha <= {fmt_decimal(hi, 5, 'up')}; upper = {hb.upper.closed_form} "
-              f"(word {''.join(map(str, hb.upper.word))}, exact eigenvalue {hb.upper.lam_exact}); with l <= 16 the lower bound is "
-              f"{fmt_decimal(lo, 5, 'down')} (gamma={hb.lower.gamma}, l={hb.lower.ell})",
+              exact_txt + f"; norms alone: {fmt_decimal(lb16.value, 5, 'down')} (l = {lb16.ell}), "
+              + (f"{fmt_decimal(ext.value, 5, 'down')} (l = {ext.ell})" if ext is not None else ""),
               status, "dfh2005_holder_eq1.json",
-              (f"the printed lower bound needs l = {ext.ell}: N_{ext.ell}(b_2) <= {fmt_decimal(ext.norm_bound, 10, 'up')} "
-               f"(certified float enclosure, norms.norm_enclosure; {norms.iterated_length(s.difference(2), ext.ell)} coefficients) gives "
-               f"alpha >= {fmt_decimal(ext.value, 5, 'down')}; the upper bound 2 - log2(9/16) = 6 - 2 log2 3 = 2.83007... "
-               f"is the spectral radius 9/16 of one transition matrix; we do not prove that it is the joint spectral radius, "
-               f"so the exact value stays open") if ext is not None else "no extended bound"))
+              f"upper: the transition matrix B_0 (window [0, 2], gamma = 2) has the exact eigenvalue {hb.upper.lam_exact}, and "
+              f"u -> g_u'' is injective (exact, dyadic level {hb.upper.injective_level}), so alpha <= {hb.upper.closed_form}; "
+              + (f"lower: an invariant polytope with {len(hb.lower.polytope)} rational vertices (exact LP certificates) proves that the joint "
+                 f"spectral radius of B_0, B_1 (window [0, 1]) is {hb.lower.norm_bound}, so alpha >= the same number. "
+                 if hb.lower.method == "polytope" else "")
+              + (f"The printed 2.67 is reached by norms only at l = {ext.ell} (N_{ext.ell}(b_2) <= {fmt_decimal(ext.norm_bound, 10, 'up')}, "
+                 f"certified float enclosure, {norms.iterated_length(s.difference(2), ext.ell)} coefficients)" if ext is not None else "")))
     rows = [["eq1", "even " + " ".join(map(str, ev)) + "; odd " + " ".join(map(str, od))],
             ["symbol", str(a_sym)], ["symbol_printed_is_mirror", str(printed_is_mirror)], ["factorisation", str(_sym(b_ours))],
             ["N1", str(n1)], ["N2", str(n2)], ["b2", " ".join(str(int(x)) for x in ours_list)], ["support", str(s.support)],
             ["lemma2", str(lem)], ["holder_lower", fmt_rational(lo)], ["holder_upper", fmt_rational(hi)]]
     _write_table(ctx, "dfh2005_sec3", ["item", "value"], rows, "DFH 2005 §2-3 re-derived (exact).")
+
+
+def closed_form_decimal(ub, digits: int = 15) -> str:
+    """DISPLAY: ``gamma - log2|lambda|/|w|`` of a rational eigenvalue to ``digits`` digits (mpmath, 50 digits)."""
+    with mpmath.workdps(50):
+        lam = abs(ub.lam_exact)
+        x = ub.gamma - mpmath.log(mpmath.mpf(lam.numerator) / lam.denominator, 2) / len(ub.word)
+        return mpmath.nstr(x, digits)
 
 
 def _json(obj) -> str:
@@ -1058,6 +1076,7 @@ def _sec5_task(n: int) -> dict:
     tau = parametrization_shift(s)
     st = convergence_study(s, "sin", ks=(2, 3, 4, 5), tau=tau, expected_order=2 * n, dps=max(60, 4 * n + 40))
     hb = holder_bounds(s)
+    lb16 = hb.lower if hb.lower is None or hb.lower.method == "norm" else lower_bound(s, 16)
     ext = None
     pv = Fraction(PUB_RH[n])
     if n >= 3 and hb.lower is not None and hb.lower.value < pv - Fraction(1, 200):
@@ -1065,7 +1084,7 @@ def _sec5_task(n: int) -> dict:
         ell = max(e for e in range(16, EXT_ELL + 1) if norms.iterated_length(b, e) <= EXT_MAX_LENGTH)
         if ell > 16:
             ext = lower_bound(s, ell_max=ell, gammas=[hb.lower.gamma])
-    return {"n": n, "scheme": s, "mask_ok": mask_ok, "rd": rd, "tau": tau, "support": s.support, "study": st, "holder": hb, "ext": ext}
+    return {"n": n, "scheme": s, "mask_ok": mask_ok, "rd": rd, "tau": tau, "support": s.support, "study": st, "holder": hb, "ext": ext, "lb16": lb16}
 
 
 def _sec5(ctx, add, shared=None):
@@ -1091,15 +1110,11 @@ def _sec5(ctx, add, shared=None):
         pub = PUB_RH[n]
         pv = Fraction(pub)
         half = Fraction(1, 200)  # printed to 2 decimals
-        if hb.exact is not None:
-            ex_val = Fraction(hb.exact) if "log" not in hb.exact else None
-        else:
-            ex_val = None
         ext = (shared or {}).get("eq1_ext") if n == 2 else r.get("ext")
-        if ext is not None and ext.value >= pv - half:
+        if hb.exact is not None:  # an exact value (lower == upper as real numbers) is more than a lower bound
+            status = "improved" if up.value >= pv - half else "differs"
+        elif ext is not None and ext.value >= pv - half:
             status = "reproduced" if ext.value <= pv + half or n == 2 else "improved"
-        elif ex_val is not None and ex_val != pv:
-            status = "improved" if ex_val > pv else "differs"
         elif lo.value >= pv - half:
             status = "reproduced" if lo.value <= pv + half else "improved"
         elif up is not None and up.value < pv - half:
@@ -1107,7 +1122,8 @@ def _sec5(ctx, add, shared=None):
         else:
             status = "unverifiable"
         certname = f"holder_2n_n{n}_lower"
-        ctx.write_json(_cert_path(certname), _smooth_or_bound_cert(s, lo, f"DFH {2 * n}-point Hölder lower bound {lo.value}"))
+        l16 = r["lb16"]  # the norm bound (l <= 16): its certificate is checkable; a polytope bound is recorded in dfh2005_holder.csv
+        ctx.write_json(_cert_path(certname), _smooth_or_bound_cert(s, l16, f"DFH {2 * n}-point Hölder lower bound {l16.value} from N_{l16.ell}"))
         ours = (f"[{fmt_decimal(lo.value, 4 + len(str(int(lo.value))), 'down')}, {fmt_decimal(up.value, 4 + len(str(int(up.value))), 'up') if up else '?'}]"
                 + (f", exact {hb.exact}" if hb.exact else "")
                 + (f"; lower {fmt_decimal(ext.value, 5, 'down')} with l = {ext.ell}" if ext is not None else ""))
@@ -1115,13 +1131,15 @@ def _sec5(ctx, add, shared=None):
                              f"with l <= 16 our lower bound is {fmt_decimal(lo.value, 5, 'down')} < {pub}; with l = {ext.ell} "
                              f"(certified float enclosure N_{ext.ell}(b_{ext.gamma}) <= {fmt_decimal(ext.norm_bound, 8, 'up')}; no stdlib-checker certificate: "
                              f"too many coefficients) alpha >= {fmt_decimal(ext.value, 5, 'down')}, which rounds to (or exceeds) the printed {pub}"),
-              "improved": ("our certified lower bound is larger than the printed one" if ext is None else
-                           f"with l = {ext.ell} (certified float enclosure) our lower bound {fmt_decimal(ext.value, 5, 'down')} exceeds the printed one") + (f" (exact value {hb.exact}: the printed 1 is a valid but weak lower bound; "
-                                                                                       "the quadratic B-spline is C^1 with Lipschitz derivative)" if hb.exact else ""),
+              "improved": (f"exact value {hb.exact}" + (f" = {closed_form_decimal(up, 12)}" if up.lam_exact is not None and not up.boundary else "")
+                           + " (lower bound: " + ("invariant polytope of the transition matrices" if lo.method == "polytope" else "norms") + "; upper: spectral radius)"
+                           if hb.exact else "our certified lower bound is larger than the printed one" if ext is None else
+                           f"with l = {ext.ell} (certified float enclosure) our lower bound {fmt_decimal(ext.value, 5, 'down')} exceeds the printed one") + (
+                  "; the printed 1 is a valid but weak lower bound: the quadratic B-spline is C^1 with Lipschitz derivative, exponent exactly 2" if n == 1 else ""),
               "unverifiable": "printed value lies strictly inside our certified interval [lower, upper]: consistent, not proved by norms with l <= 16",
               "differs": "printed lower bound exceeds our certified upper bound"}[status]
         add(Claim(PAPER, f"RH-n{n}", "§5, table", f"Hölder regularity lower bound R_H of the {2 * n}-point scheme", pub, ours, status,
-                  _cert_path(certname) if ext is None else f"dfh2005_holder.csv#n={n}", ev + f"; lower: gamma={lo.gamma}, l={lo.ell}; upper: "
+                  _cert_path(certname) if ext is None else f"dfh2005_holder.csv#n={n}", ev + f"; lower ({lo.method}): gamma={lo.gamma}, l={lo.ell}; norms l<=16: {fmt_decimal(l16.value, 5, 'down')}; upper: "
                   + (f"gamma={up.gamma}, word {''.join(map(str, up.word))}" if up else hb.upper_reason)))
         k = lo.gamma
         # not C^(k+1): a certified upper bound below k+1, or the boundary argument at k+1 (which excludes C^(k+1) itself)
@@ -1133,7 +1151,7 @@ def _sec5(ctx, add, shared=None):
                   _cert_path(certname), "C^k: N_l(b_k) < 1 (certificate); not C^(k+1): the certified Hölder upper bound is below k+1 — beyond the paper, which gives lower bounds only"
                   if exact_class else ""))
         rows.append([n, s.support[0], s.support[1], r["rd"], str(r["tau"]), r["mask_ok"], f"{fo:.4f}", k, exact_class])
-        hrows.append([n, pub, fmt_rational(lo.value), fmt_decimal(lo.value, 6, "down"), lo.gamma, lo.ell, fmt_rational(lo.norm_bound),
+        hrows.append([n, pub, fmt_rational(lo.value), fmt_decimal(lo.value, 6, "down"), lo.method, fmt_decimal(l16.value, 6, "down"), l16.gamma, l16.ell, fmt_rational(l16.norm_bound),
                       fmt_decimal(ext.value, 6, "down") if ext else "", ext.ell if ext else "",
                       fmt_rational(up.value) if up else "", fmt_decimal(up.value, 6, "up") if up else "", "".join(map(str, up.word)) if up else "",
                       hb.exact or "", (up.closed_form or "") if up else "", status])
@@ -1141,7 +1159,7 @@ def _sec5(ctx, add, shared=None):
                     fmt_decimal(up.value, 6, "up") if up else "?", hb.exact or (up.closed_form if up and up.closed_form else ""), f"C^{k}"])
     _write_table(ctx, "dfh2005_sec5", ["n", "support_lo", "support_hi", "reproduction_degree", "tau", "mask_is_lagrange", "fitted_order_estimate", "C_k", "not_C_k+1"],
                  rows, "DFH §5: the 2n-point schemes (exact properties; fitted order is an estimate).")
-    _write_table(ctx, "dfh2005_holder", ["n", "published_RH", "lower", "lower_decimal", "lower_gamma", "lower_ell", "lower_norm_bound",
+    _write_table(ctx, "dfh2005_holder", ["n", "published_RH", "lower", "lower_decimal", "lower_method", "lower_norm_l16_decimal", "lower_norm_gamma", "lower_norm_ell", "lower_norm_bound",
                                          "lower_extended_decimal", "lower_extended_ell",
                                          "upper", "upper_decimal", "upper_word", "exact", "upper_closed_form", "status"], hrows,
                  "DFH §5: Hölder regularity of the 2n-point schemes, certified lower/upper bounds vs the published R_H.",
