@@ -199,7 +199,18 @@ def norm_enclosure(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMI
     slack = UNDERFLOW_SLACK * len(c)
     hi = (Smax + cP * Tmax / (1 - gk)) / (1 - gk) + slack
     lo = Fraction(float(S[jmax])) / (1 + gk) - cP * Fraction(float(T[jmax])) / (1 - gk) ** 2 - slack
-    return Enclosure(max(lo, Fraction(0)), hi, jmax)
+    return Enclosure(_round_dyadic(max(lo, Fraction(0)), up=False), _round_dyadic(hi, up=True), jmax)
+
+
+def _round_dyadic(x: Fraction, up: bool, bits: int = 64) -> Fraction:
+    """Round ``x >= 0`` outward to a dyadic rational with about ``bits`` significant bits
+    (keeps certified bounds small; rounding up/down preserves the enclosure)."""
+    if x == 0:
+        return x
+    e = bits - (x.numerator.bit_length() - x.denominator.bit_length())
+    scaled = x * (Fraction(2) ** e)
+    n = -((-scaled.numerator) // scaled.denominator) if up else scaled.numerator // scaled.denominator
+    return Fraction(n) / (Fraction(2) ** e)
 
 
 def norm_enclosure_fixed(b: Laurent, ell: int, prec: int = 128, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Enclosure:
@@ -237,7 +248,7 @@ def norm_enclosure_fixed(b: Laurent, ell: int, prec: int = 128, memory_limit: in
     K = -(-iterated_length(b, ell) // 2 ** ell)
     j = max(range(len(sums)), key=lambda k: sums[k])
     S = Fraction(sums[j], 2 ** prec)
-    return Enclosure(max(S - K * E, Fraction(0)), S + K * E, j)
+    return Enclosure(_round_dyadic(max(S - K * E, Fraction(0)), up=False), _round_dyadic(S + K * E, up=True), j)
 
 
 def norm_float(b: Laurent, ell: int) -> float:
