@@ -43,10 +43,17 @@ def test_parse_ranges_lenient():
         {"L": "4", "gamma": "3", "lower_decimal": "0.0202561353", "upper_decimal": "0.0440425500", "published_lower": "0.02026201"},
         {"L": "1", "gamma": "1", "point": "1/4"},
         {"L": "x", "gamma": "1"},
+        # the layout of clly2006_table4.csv (subdivcert.papers.clly2006)
+        {"L": "4", "gamma": "2", "ell": "13", "kind": "interval", "lower": "0.0000000000001", "upper": "0.0769523274",
+         "lower_exact": "", "published_lower": "0", "published_upper": "0.07693204", "diff_lower": "1e-13", "seconds": "1.2"},
+        {"L": "2", "gamma": "3", "ell": "13", "kind": "point-not-inside", "lower": "1/8", "upper": "1/8"},
+        {"L": "5", "gamma": "5", "ell": "13", "kind": "empty", "lower": "", "upper": ""},
     ]
     got = FG._parse_rows(rows)
     assert got[(4, 3)] == [(0.0202561353, 0.04404255)]
     assert got[(1, 1)] == [(0.25, 0.25)]
+    assert got[(4, 2)] == [(1e-13, 0.0769523274)]
+    assert (2, 3) not in got and (5, 5) not in got
 
 
 def test_tight_w_estimate_brackets_published():

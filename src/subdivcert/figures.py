@@ -201,6 +201,9 @@ def _parse_rows(rows) -> dict:
         gv = pick(row, {"gamma", "smoothness", "c", "k"})
         if Lv is None or gv is None:
             continue
+        kind = (row.get("kind") or "").strip().lower()
+        if kind and kind not in ("interval", "range", "point"):
+            continue  # empty, point-not-inside, ...: nothing certified
         try:
             L = int(Lv)
             g = int(str(gv).replace("C^", "").replace("C", ""))
