@@ -239,7 +239,7 @@ class _TaylorStore:
                 T[i, k] = math.comb(i, k) * x0 ** (i - k)
         T[np.abs(T) < 1e-250] = 0.0  # dropped terms are < 1e-250 |D|: covered by the slack
         aT = np.abs(T)
-        # einsum: no BLAS threads (they contend on small shared machines); same error bound
+        # einsum, not BLAS: BLAS threads contend on a small shared machine; same error bound
         d = np.einsum("ij,jk->ik", self.D, T)
         err = np.einsum("ij,jk->ik", self.B, aT) * (1 + self.g)
         return d, err, rho

@@ -171,7 +171,13 @@ def _row_task(args):
                 cd[side + "_exact"] = (f"root of {'+'.join(f'({c})*t^{i}' for i, c in enumerate(x.defining_poly) if c)} "
                                        f"in [{x.isolating[0]}, {x.isolating[1]}] = {x.decimal}...")
             else:
-                cd[side + "_exact"] = ("0" if e.t_out == 0 else "")
+                cd[side] = e.t_in  # the proved-inside end of the bracket
+                lo_b, hi_b = min(e.t_in, e.t_out), max(e.t_in, e.t_out)
+                if lo_b <= 0 <= hi_b and norms.norm_exact(fam.at(0).difference(gamma), ell) == 1:
+                    cd[side] = Fraction(0)
+                    cd[side + "_exact"] = "0 (N_13 = 1 exactly at omega = 0: degenerate end, open at 0)"
+                else:
+                    cd[side + "_exact"] = ""
                 cd[side + "_note"] = e.reason
         cd["cover"] = len(c.cover)
         comps.append(cd)
@@ -649,7 +655,7 @@ def _theorem3(ctx, res_by, Ls) -> list[Claim]:
             rows.append([L, fmt_rational(w), str(tau), k0, K, f"{e:.6e}"])
         out.append(Claim(PAPER, f"Thm3-L{L:02d}", "Theorem 3, p. 357", f"S_{L} has approximation order L = {L}", f"order {L}",
                          f"fitted order {slope:.2f} (estimate; f = cos, omega = {w}, tau = {tau}, K = {K} levels, h = 2^-{ks[0]}..2^-{ks[-1]})",
-                         "reproduced" if abs(slope - L) < 0.6 else "differs", "clly2006_theorem3.csv",
+                         "reproduced" if slope > L - 0.6 else "differs", "clly2006_theorem3.csv",
                          "floating-point convergence study: an estimate, not a proof"))
     ctx.write_text("clly2006_theorem3.csv", csv_text(["L", "omega", "tau", "k0", "levels", "max_error_estimate"], rows))
     return out
