@@ -294,32 +294,35 @@ class ClassPolys:
             self._fm = flint.fmpz_mat(len(self.C), self.ell + 1, [x for row in self.C for x in row])
         return self._fm
 
-    def upper(self, lo: Fraction, hi: Fraction) -> Fraction:
-        """Exact Taylor bound ``sum_n sum_k |d_{n,k}| r^k`` over [lo, hi]."""
+    def weighted(self, lo: Fraction, hi: Fraction):
+        """``(X, w, D)``: integer Taylor rows at the midpoint, weights ``w_k = u^k v^(l-k)`` with
+        ``r = u/v``, so that ``d_{n,k} r^k = X[n][k] w[k] / D``."""
         X, den = self.taylor((lo + hi) / 2)
         r = (hi - lo) / 2
         u, v = r.numerator, r.denominator
         l = self.ell
-        w = [u ** k * v ** (l - k) for k in range(l + 1)]
+        return X, [u ** k * v ** (l - k) for k in range(l + 1)], den * v ** l
+
+    def upper(self, lo: Fraction, hi: Fraction) -> Fraction:
+        """Exact Taylor bound ``sum_n sum_k |d_{n,k}| r^k`` over [lo, hi]."""
+        X, w, D = self.weighted(lo, hi)
+        l = self.ell
         tot = 0
         for k in range(l + 1):
             s = sum(abs(row[k]) for row in X)
             tot += s * w[k]
-        return Fraction(tot, den * v ** l)
+        return Fraction(tot, D)
 
     def lower(self, lo: Fraction, hi: Fraction) -> Fraction:
         """Exact ``sum_n max(0, |d_{n,0}| - sum_{k>=1} |d_{n,k}| r^k)`` over [lo, hi]."""
-        X, den = self.taylor((lo + hi) / 2)
-        r = (hi - lo) / 2
-        u, v = r.numerator, r.denominator
+        X, w, D = self.weighted(lo, hi)
         l = self.ell
-        w = [u ** k * v ** (l - k) for k in range(l + 1)]
         tot = 0
         for row in X:
             x = abs(row[0]) * w[0] - sum(abs(row[k]) * w[k] for k in range(1, l + 1))
             if x > 0:
                 tot += x
-        return Fraction(tot, den * v ** l)
+        return Fraction(tot, D)
 
     def value_abs(self, t: Fraction) -> Fraction:
         """Exact ``sum_n |c_n(t)|`` at a rational t (a lower bound for N_l(t))."""
@@ -808,11 +811,8 @@ def _exact_endpoint(prob, t_in, t_out, hot, direction, run):
     info = {}
     for j in hot:
         cp = prob.classes(j)
-        X, den = cp.taylor((a + b) / 2)
-        r = (b - a) / 2
-        u, v = r.numerator, r.denominator
+        X, w, _ = cp.weighted(a, b)
         l = prob.ell
-        w = [u ** k * v ** (l - k) for k in range(l + 1)]
         signs = []
         ok = True
         for row in X:
