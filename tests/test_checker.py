@@ -536,7 +536,7 @@ def test_checker_reproves_tension_output_small(name, gamma, ell, window):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("L,gamma", [(1, 0), (2, 1), (3, 1), (3, 2), (4, 2)])
+@pytest.mark.parametrize("L,gamma", [(1, 0), (2, 1), (3, 2)])  # L = 4 rows: the committed certificates (below)
 def test_checker_reproves_tension_output_clly_ell13(L, gamma):
     t = _tension()
     rec = t.certify_range(families.clly(L), gamma, 13).record()

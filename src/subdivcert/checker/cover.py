@@ -42,7 +42,7 @@ import bisect
 import time
 from fractions import Fraction
 
-from .expansion import DifferenceFamily, class_lower, class_upper, float_down
+from .expansion import DifferenceFamily, class_lower, class_upper, float_down, float_up
 from .result import Reject
 
 
@@ -171,14 +171,21 @@ class CoverVerifier:
         return self._runs(outside, rest)  # contiguous sub-runs of the remaining entries
 
     def verify_outside(self, lo: Fraction, hi: Fraction, lb: Fraction) -> bool:
-        """True iff some class has Taylor lower bound >= lb on [lo, hi] (the contract's test)."""
+        """True iff some class has Taylor lower bound >= lb on [lo, hi] (the contract's test).
+
+        Tried in order (each a sufficient condition, the last one the contract's test
+        itself): classes that worked before; the envelope lower bound of every class
+        (``<= L_j``, :meth:`DifferenceFamily.envelope_lower`); the exact ``L_j`` of the
+        classes with the largest envelope lower bounds; all classes exactly."""
         for j in list(self._good_outside):
             if class_lower(self.fam, j, lo, hi) >= lb:
                 return True
-        sums = self.fam.class_sums_at((lo + hi) / 2)
-        for j in sorted(range(self.fam.M), key=lambda j: -sums[j])[:4]:
-            if sums[j] < lb:
-                break
+        env = self.fam.envelope_lower((lo + hi) / 2, (hi - lo) / 2)
+        order = sorted(range(self.fam.M), key=lambda j: -env[j])
+        if env[order[0]] >= float_up(lb.numerator, lb.denominator):
+            self._remember(order[0])
+            return True
+        for j in order[:6]:
             if class_lower(self.fam, j, lo, hi) >= lb:
                 self._remember(j)
                 return True
