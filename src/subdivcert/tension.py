@@ -455,7 +455,7 @@ class RangeResult:
     family: dict  # family_record
     gamma: int
     ell: int
-    kind: str  # 'interval' | 'point' | 'empty'
+    kind: str  # 'interval' | 'point' | 'empty' | 'unknown' (budget exhausted: no certificate)
     window: Optional[tuple[Fraction, Fraction]] = None
     components: list[Component] = field(default_factory=list)
     outside: list[tuple[Fraction, Fraction, Fraction]] = field(default_factory=list)
@@ -465,7 +465,10 @@ class RangeResult:
     stats: dict = field(default_factory=dict)
 
     def record(self) -> dict:
-        """The certificate dict (``docs/certificates.md``, kinds range/point/empty)."""
+        """The certificate dict (``docs/certificates.md``, kinds range/point/empty).
+
+        For kind ``unknown`` the dict is a kind ``range`` certificate of the components found so
+        far (each still fully proved) with the undecided pieces listed; the claim says so."""
         fam = self.family
         base = {"format": FORMAT, "family": fam, "gamma": self.gamma, "hypotheses": HYPOTHESES}
         if self.kind == "point":
@@ -485,6 +488,8 @@ class RangeResult:
             return base
         comps = [c.record() for c in self.components]
         desc = "; ".join(f"({c.lower.decimal()}, {c.upper.decimal()})" for c in self.components)
+        if self.kind == "unknown":
+            desc = (desc + "; " if desc else "") + "INCOMPLETE: " + self.reason
         base.update({"kind": "range", "ell": self.ell, "window": [fmt_rational(self.window[0]), fmt_rational(self.window[1])],
                      "components": comps,
                      "outside": [[fmt_rational(a), fmt_rational(b), fmt_rational(c)] for a, b, c in self.outside],
@@ -671,7 +676,7 @@ def _split(node, hot, nonhot, oc=None):
 
 
 def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[str], None]] = None,
-                  exact_ends: bool = True, use_store: bool = True) -> RangeResult:
+                  exact_ends: bool = True, use_store: bool = True, max_evals: int = 600) -> RangeResult:
     """The set of t in ``window`` with ``(1+z)^(gamma+1) | a_t`` and ``N_l(b_gamma(t)) < 1``.
 
     Preconditions: ``family`` is a :class:`Family`, ``gamma >= 0``, ``ell >= 1``;
@@ -704,6 +709,14 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     todo = [_Node(wlo, whi)]
     leaves = []
     while todo:
+        if stats.get("ball_evals", 0) >= max_evals:
+            # budget exhausted (deterministic: a count, not a time): nothing more is claimed
+            for x in todo:
+                x.status = "undecided"
+            leaves.extend(todo)
+            todo = []
+            stats["budget_exhausted"] = True
+            break
         node = todo.pop()
         kids = _decide(prob, node, stats)
         if kids:
@@ -742,7 +755,11 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     for x in leaves:
         if x.status == "undecided" and not any(a <= x.lo and x.hi <= b for a, b in used):
             res.undecided.append((x.lo, x.hi))
-    if not res.components:
+    if stats.get("budget_exhausted"):
+        res.kind = "unknown"
+        res.reason = (f"evaluation budget ({max_evals} all-class bounds) exhausted: the float enclosures are too coarse here "
+                      "(cancellation in b_gamma^[l]); nothing is claimed about the undecided parts")
+    elif not res.components:
         res.kind = "empty"
         res.reason = "norm"
     return res

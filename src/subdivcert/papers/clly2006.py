@@ -31,6 +31,8 @@ from ..ledger import Claim
 PAPER = "CLLY2006"
 ELL = 13  # "By computing ||(1/2 S_L)^13|| < 1 with MAPLE 8, digits = 15" (Table 4 caption, p. 358)
 PUBLISHED_DIGITS = 8  # Table 4 prints 8 decimals
+# all-class bound evaluations per row before giving up (deterministic budget; certified rows need ~100)
+TABLE4_MAX_EVALS = 250
 
 # ------------------------------------------------------------------ Table 4 (p. 358), as printed
 # {L: {gamma: (lower, upper)}}; ("frac", "1/4") is a printed single value (a point).
@@ -157,8 +159,9 @@ def _row_task(args):
     L, gamma, ell = args
     fam = clly(L)
     t0 = time.perf_counter()
-    res = tension.certify_range(fam, gamma, ell)
-    summ = {"seconds": time.perf_counter() - t0, "kind": res.kind, "stats": res.stats, "undecided": len(res.undecided)}
+    res = tension.certify_range(fam, gamma, ell, max_evals=TABLE4_MAX_EVALS)
+    summ = {"seconds": time.perf_counter() - t0, "kind": res.kind, "stats": res.stats, "undecided": len(res.undecided),
+            "reason": res.reason}
     comps = []
     for c in res.components:
         cd = {}
@@ -186,7 +189,7 @@ def _row_task(args):
     # evidence: N_13 at the published endpoints, exactly
     pub = table4_published(L, gamma)
     ev = {}
-    if pub is not None and pub[0] == "interval" and res.kind in ("interval", "empty"):
+    if pub is not None and pub[0] == "interval" and res.kind in ("interval", "empty", "unknown"):
         for side, t in (("lower", pub[1]), ("upper", pub[2])):
             ev[side] = norms.norm_exact(fam.at(t).difference(gamma), ell)
     summ["evidence"] = ev
@@ -242,7 +245,10 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
     for L, gamma, rec, summ in results:
         res_by[(L, gamma)] = (rec, summ)
         cert = f"certificates/clly2006/S{L}_C{gamma}.json"
-        ctx.write_json(cert, rec)
+        if summ["kind"] == "unknown":
+            cert = ""  # nothing complete to certify: no certificate file
+        else:
+            ctx.write_json(cert, rec)
         pub = table4_published(L, gamma)
         listed = pub is not None
         kind = summ["kind"]
@@ -268,7 +274,9 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
                     note.append(f"{side}: {c[side + '_note']}")
             if len(comps) > 1:
                 note.append(f"{len(comps)} components: " + "; ".join(f"({_dec(x['lower'])}, {_dec(x['upper'])})" for x in comps))
-        if summ["undecided"]:
+        if kind == "unknown":
+            comps = []
+        if summ["undecided"] and kind != "unknown":
             note.append(f"{summ['undecided']} undecided sub-intervals")
         pl = pu = ""
         if pub is not None:
@@ -277,7 +285,10 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
                 status = "reproduced" if (kind == "point" and summ["points"][0][0] == pub[1]) else "differs"
             else:
                 pl, pu = fmt_decimal(pub[1], 8) if pub[1] else "0", fmt_decimal(pub[2], 8)
-                if kind == "interval":
+                if kind == "unknown":
+                    status = "unverifiable"
+                    note.append(summ["reason"])
+                elif kind == "interval":
                     c = comps[0]
                     dl, du = c["lower"] - pub[1], c["upper"] - pub[2]
                     dlo, dhi = f"{float(dl):.3e}", f"{float(du):.3e}"
@@ -292,7 +303,8 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
                     n_lo = f"{fmt_decimal(ev['lower'], 15)} ({'<' if ev['lower'] < 1 else '>='} 1)"
                     n_hi = f"{fmt_decimal(ev['upper'], 15)} ({'<' if ev['upper'] < 1 else '>='} 1)"
         else:
-            status = "improved" if kind == "interval" else ("reproduced" if kind in ("empty", "point-not-inside") else "")
+            status = ("improved" if kind == "interval" else "reproduced" if kind in ("empty", "point-not-inside")
+                      else "unverifiable")
             note.append("next gamma above the paper's maximum")
         rows.append([L, gamma, ELL, kind, lower, upper, lex, uex, pl, pu, dlo, dhi, status, n_lo, n_hi, len(comps),
                      sum(c["cover"] for c in comps), cert, "; ".join(note), f"{summ['seconds']:.2f}"])
@@ -300,8 +312,8 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
         if listed:
             pubtxt = (f"omega = {pl}" if pub[0] == "point" else f"{pl} < omega < {pu}")
             ours = (f"omega = {lower}" if kind.startswith("point") else f"{lower} < omega < {upper}" if kind == "interval" else "no omega")
-            evid = ""
-            if status == "differs" and summ["evidence"]:
+            evid = summ["reason"] if kind == "unknown" else ""
+            if status in ("differs", "unverifiable") and summ["evidence"]:
                 evid = f"N_13 at published lower = {n_lo}; at published upper = {n_hi} (exact rationals, printed to 15 digits)"
             claims.append(Claim(PAPER, f"T4-L{L:02d}-C{gamma}", "Table 4, p. 358", f"S_{L} is C^{gamma} for omega in the printed range (l = 13)",
                                 pubtxt, ours, status, cert, evid))
@@ -310,8 +322,7 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
                     else f"C^{gamma} not certified for any omega at l = 13 ({kind})")
             claims.append(Claim(PAPER, f"T4next-L{L:02d}-C{gamma}", "Table 4, p. 358 (beyond the table)",
                                 f"C^{gamma} (next above the paper's maximum) for some omega, S_{L}", "not listed", ours,
-                                "improved" if kind == "interval" else "reproduced", cert,
-                                "the paper lists no omega for this order"))
+                                status, cert, summ["reason"] if kind == "unknown" else "the paper lists no omega for this order"))
     ctx.write_text("clly2006_table4.csv", csv_text(header, rows))
     ctx.write_text("clly2006_table4.tex", _table4_tex(res_by, Ls))
 
