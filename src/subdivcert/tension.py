@@ -42,6 +42,12 @@ What is proved (each item re-checkable from the certificate, see
 
 Only a speed-up, not a proof: the float search that orders the bisection, the
 choice of "hot" classes, the root approximations from arb.
+
+Known limitation: for large masks with strong cancellation (CLLY S_L, L >~ 14 at
+high gamma) the float enclosures carry an a-priori error ``theta * |b|^[l]`` that
+can exceed 1, so no interval is decided.  A deterministic budget ``max_evals``
+(all-class bound evaluations) then stops the search and the result has kind
+``unknown``: nothing is claimed beyond the components that were fully proved.
 """
 from __future__ import annotations
 
