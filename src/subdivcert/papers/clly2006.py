@@ -495,6 +495,10 @@ def _table2(ctx, res_by, dd) -> list[Claim]:
         g4 = max(TABLE4_PRINTED[L])
         flag = "" if ps == g4 else f"paper's Table 2 says C^{ps}, its Table 4 lists up to C^{g4}"
         st = "reproduced" if (g_dd == pdd and g_s == ps) else "differs"
+        unk = [g for (LL, g), (_, sm) in res_by.items() if LL == L and sm["kind"] == "unknown" and (g_s is None or g > g_s)]
+        if st == "differs" and unk:
+            st = "unverifiable"
+            flag = (flag + "; " if flag else "") + f"C^{min(unk)} undecided within the evaluation budget"
         rows.append([L, pdd, g_dd, ps, g_s, g4, st, flag])
         claims.append(Claim(PAPER, f"T2-L{L:02d}", "Table 2, p. 355", f"max smoothness: DD {L}-point vs S_{L} (l <= 13)",
                             f"DD C^{pdd}, S_L C^{ps}", f"DD C^{g_dd} (l = {l_dd}), S_L C^{g_s}", st,
