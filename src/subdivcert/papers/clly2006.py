@@ -238,7 +238,7 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
 
     header = ["L", "gamma", "ell", "kind", "lower", "upper", "lower_exact", "upper_exact", "published_lower", "published_upper",
               "diff_lower", "diff_upper", "status", "N13_at_published_lower", "N13_at_published_upper", "components",
-              "cover_intervals", "certificate", "note", "seconds"]
+              "cover_intervals", "certificate", "note"]
     rows = []
     res_by = {}
     diffs = []
@@ -307,7 +307,7 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
                       else "unverifiable")
             note.append("next gamma above the paper's maximum")
         rows.append([L, gamma, ELL, kind, lower, upper, lex, uex, pl, pu, dlo, dhi, status, n_lo, n_hi, len(comps),
-                     sum(c["cover"] for c in comps), cert, "; ".join(note), f"{summ['seconds']:.2f}"])
+                     sum(c["cover"] for c in comps), cert, "; ".join(note)])  # no timings: output must be deterministic
         # ledger
         if listed:
             pubtxt = (f"omega = {pl}" if pub[0] == "point" else f"{pl} < omega < {pu}")
