@@ -52,12 +52,25 @@ class Context:
     def write_json(self, rel: str, obj) -> Path:
         return self.write_text(rel, json_text(obj))
 
-    def map(self, fn, items):
-        """Run ``fn`` over ``items`` (in order) through the executor."""
+    def map(self, fn, items, label: Optional[str] = None):
+        """Run ``fn`` over ``items`` (results in order) through the executor.
+
+        Long sweeps (20 items or more) report progress about every 10% on the
+        progress callback (stderr), which never touches the outputs.
+        """
         items = list(items)
-        if self.executor is None:
-            return [fn(x) for x in items]
-        return list(self.executor.map(fn, items))
+        n = len(items)
+        it = (fn(x) for x in items) if self.executor is None else self.executor.map(fn, items)
+        if n < 20:
+            return list(it)
+        label = label or getattr(fn, "__name__", "tasks").strip("_")
+        step = max(1, n // 10)
+        out = []
+        for k, r in enumerate(it, 1):
+            out.append(r)
+            if k % step == 0 or k == n:
+                self.progress(f"    {label}: {k}/{n}")
+        return out
 
 
 def available_producers() -> list[str]:
