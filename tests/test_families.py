@@ -53,52 +53,20 @@ def test_bsplines():
     assert fam.bspline(2).mask == [F(c, 4) for c in (1, 3, 3, 1)]
 
 
-def _w(expr):
-    """Parse a printed entry 'c + k w' into (c, k)."""
-    expr = expr.replace(" ", "")
-    c, k = F(0), F(0)
-    import re
-
-    for sign, num, w in re.findall(r"([+-]?)([0-9/]*)(w?)", expr):
-        if not num and not w:
-            continue
-        v = F(num) if num else F(1)
-        if sign == "-":
-            v = -v
-        if w:
-            k += v
-        else:
-            c += v
-    return c, k
+# CLLY 2006 Table 1 as printed is transcribed once, in the paper module (with its provenance).
+from subdivcert.papers.clly2006 import TABLE1_MASKS, parse_affine  # noqa: E402
 
 
-# CLLY 2006 Table 1, as printed (extracted text), masks from a_lo to a_hi.
-TABLE1 = {
-    1: "w, 1-w, 1-w, w",
-    2: "w, 1/2, 1-2w, 1/2, w",
-    3: "-w, -3/32+w, 5/32+3w, 15/16-3w, 15/16-3w, 5/32+3w, -3/32+w, -w",
-    4: "-w, -1/16, 4w, 9/16, 1-6w, 9/16, 4w, -1/16, -w",
-    5: "w, 35/2048-w, -45/2048-5w, -63/512+5w, 105/512+10w, 945/1024-10w, 945/1024-10w, 105/512+10w, -63/512+5w, -45/2048-5w, 35/2048-w, w",
-    6: "w, 3/256, -6w, -25/256, 15w, 150/256, 1-20w, 150/256, 15w, -25/256, -6w, 3/256, w",
-    7: "-w, -231/65536+w, 273/65536+7w, 1001/32768-7w, -1287/32768-21w, -9009/65536+21w, 15015/65536+35w, 15015/16384-35w,"
-       " 15015/16384-35w, 15015/165536+35w, -9009/65536+21w, -1287/32768-21w, 1001/32768-7w, 273/65536+7w, -231/65536+w, -w",
-    8: "-w, -5/2048, 8w, 49/2048, -28w, -245/2048, 56w, 1225/2048, 1-70w, 1225/2048, 56w, -245/2048, -28w, 49/2048, 8w, -5/2048, -w",
-    9: "w, 6435/8388608-w, -7293/8388608-9w, -8415/1048576+9w, 9945/1048576+36w, 85085/2097152-36w, -109395/2097152-84w,"
-       " -153153/1048576+84w, 255255/1048576+126w, 3828825/4194304-126w, 3828825/4194304-126w, 255255/1048576+126w,"
-       " -153153/1048576+84w, -109395/2097152-84w, 85085/2097152-36w, 9945/1048576+36w, -8415/1048576+9w, -7293/8388608-9w, 6435/8388608-w, w",
-    10: "w, 35/65536, -10w, -405/65536, 45w, 567/16384, -120w, -2205/16384, 210w, 19845/32768, -252w+1, 19845/32768, 210w,"
-        " -2205/16384, -120w, 567/16384, 45w, -405/65536, -10w, 35/65536, w",
-}
 # Printed entries that disagree with the construction (reported in the errata by papers.clly2006):
 # L = 7, entry 9 (a_{1}): printed 15015/165536 + 35w; the symmetric entry 6 is 15015/65536 + 35w.
 KNOWN_MISPRINTS = {(7, 9): (F(15015, 65536), F(35))}
 
 
-@pytest.mark.parametrize("L", sorted(TABLE1))
+@pytest.mark.parametrize("L", sorted(TABLE1_MASKS))
 def test_clly_table1(L):
     f = fam.clly(L)
     lo = -L if L % 2 == 0 else -L - 1
-    printed = [_w(e) for e in TABLE1[L].split(",")]
+    printed = [parse_affine(e) for e in TABLE1_MASKS[L]]
     ours = [(f.a0.coeff(lo + i), f.a1.coeff(lo + i)) for i in range(len(printed))]
     assert f.a0.support[0] >= lo and f.a1.support == (lo, lo + len(printed) - 1)
     for i, (p, o) in enumerate(zip(printed, ours)):
