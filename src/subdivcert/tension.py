@@ -886,7 +886,11 @@ def _exact_endpoint(prob, t_in, t_out, hot, direction, run):
                 if prob.classes(j).upper(a, b) >= 1:
                     return None, f"class {j} also reaches 1 on the bracket with another polynomial"
             lo_i, hi_i = _refine(f, iso[0], iso[1], direction)
-            dec = fmt_decimal(lo_i if direction > 0 else hi_i, 20, "down" if direction > 0 else "up")
+            if f.degree() == 1:  # a rational root: print it exactly (it may lie on the 20-digit grid)
+                cf = f.coeffs()
+                dec = fmt_decimal(Fraction(-int(cf[0]), int(cf[1])), 20, "down" if direction > 0 else "up")
+            else:  # irrational: never on the decimal grid, the refined interval fixes the truncation
+                dec = fmt_decimal(lo_i if direction > 0 else hi_i, 20, "down" if direction > 0 else "up")
             return ExactEndpoint(sorted(classes), {j: info[j][0] for j in classes}, [to_fraction(c) for c in P.coeffs()],
                                  [int(c) for c in f.coeffs()], (lo_i, hi_i), dec, jd), ""
     return None, "no factor of P_j - 1 has a root in the bracket"
