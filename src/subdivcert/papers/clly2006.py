@@ -383,8 +383,8 @@ def _table4_tex(res_by, Ls) -> str:
                     row.append("--")
             rows.append(row)
         out.append(latex_table(["$L$"] + [str(L) for L in Lb], rows, raw=True, colspec="l" + "c" * len(Lb)))
-    cap = ("CLLY 2006 Table 4 regenerated: omega ranges with N_13(b_gamma) < 1 proved on the whole interval; "
-           "endpoints to 8 significant digits; -- = not certified for any omega; last row of each block: the next order.")
+    cap = (r"CLLY 2006 Table 4 regenerated: $\omega$ ranges with $N_{13}(b_\gamma) < 1$ proved on the whole interval; "
+           r"endpoints to 8 significant digits; -- = not certified for any $\omega$; last row of each block: the next order.")
     return (r"\begin{table}[htbp]" + "\n" + r"\centering\small" + "\n" + "\n".join(out) + r"\caption{" + cap + "}\n"
             + r"\label{tab:clly-table4}" + "\n" + r"\end{table}" + "\n")
 
