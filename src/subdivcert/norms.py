@@ -213,6 +213,21 @@ def _round_dyadic(x: Fraction, up: bool, bits: int = 64) -> Fraction:
     return Fraction(n) / (Fraction(2) ** e)
 
 
+def scaled_down(P, prec: int):
+    """``Q`` with ``|P_i - 2^prec Q_i| < 2^prec`` for every coefficient (``P`` an fmpz_poly).
+
+    python-flint's ``fmpz_poly // int`` does not document its per-coefficient rounding
+    (observed: ``[-7, 5, -1] // 4 == [-2, 1, 0]``), so the bound used by the fixed-point
+    error analyses (an error below one unit of ``2^-prec`` per step) is *checked*
+    here from the exact remainder's height, not assumed.
+    """
+    one = 1 << prec
+    Q = P // one
+    if (P - Q * one).height_bits() > prec:  # some |remainder| >= 2^prec
+        raise ArithmeticError("fmpz_poly scalar division off by more than one unit")
+    return Q
+
+
 def norm_enclosure_fixed(b: Laurent, ell: int, prec: int = 128, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Enclosure:
     """Certified ``[lo, hi]`` containing ``N_l(b)`` from fixed-point integers (``prec`` bits).
 
@@ -220,7 +235,8 @@ def norm_enclosure_fixed(b: Laurent, ell: int, prec: int = 128, memory_limit: in
     ``theta * |b|^[l]``, useless when cancellation is large, e.g. CLLY S_20
     with gamma = 9) and :func:`norm_exact`.  Proved error bound: with
     ``delta = 2^-prec``, ``B = floor(2^prec b)``, and each step
-    ``X_k = floor(B * X_{k-1}(z^2) / 2^prec)`` (exact integer FLINT products),
+    ``X_k = B * X_{k-1}(z^2) / 2^prec`` rounded to integers with an error below one
+    unit (checked, :func:`scaled_down`; exact integer FLINT products),
     the represented ``c^_k = X_k / 2^prec`` satisfies
     ``|c^_k - c_k|_inf <= E_k`` with
     ``E_k = m delta H_{k-1} + beta E_{k-1} + delta``, ``E_0 = 0``, where ``m`` is
@@ -240,7 +256,7 @@ def norm_enclosure_fixed(b: Laurent, ell: int, prec: int = 128, memory_limit: in
     for _ in range(ell):
         H = Fraction(2 ** X.height_bits(), 2 ** prec)
         E = m * delta * H + beta * E + delta
-        X = (base * X.inflate(2)) // (1 << prec)
+        X = scaled_down(base * X.inflate(2), prec)
     C = [int(x) for x in X.coeffs()]
     e = iterated_offset(b, ell)
     # X may have lost leading zeros only at the top (length is fixed by the product); pad

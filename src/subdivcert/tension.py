@@ -71,6 +71,10 @@ HYPOTHESES = [
 
 U = norms.U
 HOTMAX = 24  # classes handled exactly below a ball evaluation
+SUB_ERR = 1e-9  # a store whose rounding term exceeds this may be re-expanded around a node ...
+SUB_RATIO = 16  # ... once the node is this many times narrower than the store's scale
+FIXED_AT = 1e-7  # a float store that cannot get below this error floor is replaced by a fixed-point one
+MAX_STORES = 48  # default budget of local stores per certify_range call (deterministic)
 _SAFE = 1 + 2.0 ** -40  # float-evaluation safety factor on the final bound formula
 
 
@@ -156,8 +160,8 @@ class _Problem:
         return upper, lower
 
     # ---- float Taylor store: all coefficients as polynomials in x = (t - m0)/sigma
-    def build_store(self, m0: Fraction, sigma: Fraction) -> "_TaylorStore":
-        return _TaylorStore(self, m0, sigma)
+    def build_store(self, m0: Fraction, sigma: Fraction, prec: Optional[int] = None) -> "_TaylorStore":
+        return _TaylorStore(self, m0, sigma, prec)
 
     def float_classes(self, t: Fraction) -> np.ndarray:
         """Estimate only: float class sums at t."""
@@ -186,41 +190,10 @@ class _TaylorStore:
     Taylor bound at the true midpoint is never larger (monotonicity).
     """
 
-    def __init__(self, prob: "_Problem", m0: Fraction, sigma: Fraction):
+    def __init__(self, prob: "_Problem", m0: Fraction, sigma: Fraction, prec: Optional[int] = None):
         self.prob, self.m0, self.sigma = prob, m0, sigma
-        l = prob.ell
-        bm = np.array([float(a + m0 * b) for a, b in zip(prob.f0, prob.f1)])
-        bs = np.array([float(sigma * b) for b in prob.f1])
-        am = np.abs(bm) * (1 + 2.0 ** -50)
-        asg = np.abs(bs) * (1 + 2.0 ** -50)
-        D = [np.ones(1)] + [None] * l
-        A = [np.ones(1)] + [None] * l
-        n = 1
-        for lev in range(1, l + 1):
-            n2 = 2 * n - 1
-            newD, newA = [], []
-            for k in range(lev + 1):
-                acc = None
-                accA = None
-                for (src, srcA, ker, kerA) in ((k, k, bm, am), (k - 1, k - 1, bs, asg)):
-                    if 0 <= src < lev and D[src] is not None:
-                        u_ = np.zeros(n2); u_[::2] = D[src]
-                        v_ = np.zeros(n2); v_[::2] = A[src]
-                        c1 = np.convolve(u_, ker); c2 = np.convolve(v_, kerA)
-                        acc = c1 if acc is None else acc + c1
-                        accA = c2 if accA is None else accA + c2
-                newD.append(acc); newA.append(accA)
-            D = newD + [None] * (l - lev)
-            A = newA + [None] * (l - lev)
-            n = len(newD[0])
-        self.D = np.stack(D, axis=1)  # (n, l+1)
-        Aa = np.stack(A, axis=1)
-        if not (np.all(np.isfinite(self.D)) and np.all(np.isfinite(Aa))):
-            raise OverflowError("float overflow in the Taylor store")
-        m = prob.m
-        theta = ((1 + U) * (1 + norms._gamma(2 * m + 1))) ** l - 1
-        assert theta < Fraction(1, 2 ** 30)
-        self.E0 = Aa * (float(theta / (1 - theta)) * (1 + 2.0 ** -40))
+        self.prec = prec
+        self.D, self.E0, n = self._float_chain() if prec is None else self._fixed_chain(prec)
         self.g = float(norms._gamma(64)) * 2
         self.B = np.abs(self.D) * self.g + self.E0
         self.slack_rel = 1e-240 * float(np.abs(self.D).sum() + 1)
@@ -229,8 +202,112 @@ class _TaylorStore:
         self.gK = float(norms._gamma(K + 1))
         self.pad = (-n) % prob.M
         self.slack = 2.0 ** -900 * n
+        # the store's precision floor (estimate only, it steers sub-store builds): the largest class sum
+        # of the a-priori error E0 at |x| <= 1, which no re-centring inside this store can go below
+        self.floor = float(self._class_sum(self.E0.sum(axis=1)).max())
+        self.final = False  # True: a sub-store would not be more precise (set by certify_range)
+
+    def _fixed_chain(self, prec: int):
+        """The Taylor store in fixed-point integers (FLINT), ``prec`` fractional bits: the precision tier.
+
+        With ``delta = 2^-prec``, ``a0 = b(m0)``, ``a1 = sigma b1`` (exact), ``A_i = floor(2^prec a_i)``,
+        and ``X_l[k] = (A0 X_(l-1)[k](z^2) + A1 X_(l-1)[k-1](z^2)) / 2^prec`` rounded to integers
+        with an error below one unit (checked by :func:`subdivcert.norms.scaled_down`; exact integer
+        products), the represented ``c^_l[k] = X_l[k] delta`` satisfies ``|c^_l[k] - c_l[k]|_inf <= e_l[k]``,
+        ``e_l[k] = m delta (H[k] + H[k-1]) + beta0 e_(l-1)[k] + beta1 e_(l-1)[k-1] + delta`` with
+        ``H >= |c^_(l-1)|_inf`` (integer heights) and ``beta_i = sum |a_i|`` (the split
+        ``A c^ - a c = (A - a) c^ + a (c^ - c)``).  The conversion to float adds ``u |D^| / (1 - u)``.
+        The bound arithmetic is exact (Fractions); only the final float is rounded up.
+        """
+        prob = self.prob
+        l, m = prob.ell, prob.m
+        a0 = [f0 + self.m0 * f1 for f0, f1 in zip(prob.f0, prob.f1)]
+        a1 = [self.sigma * f1 for f1 in prob.f1]
+        P0 = flint.fmpz_poly([math.floor(c * 2 ** prec) for c in a0])
+        P1 = flint.fmpz_poly([math.floor(c * 2 ** prec) for c in a1])
+        beta0, beta1 = sum(abs(c) for c in a0), sum(abs(c) for c in a1)
+        delta = Fraction(1, 2 ** prec)
+        one = 1 << prec
+        X = [flint.fmpz_poly([one])]
+        e = [Fraction(0)]
+        for lev in range(1, l + 1):
+            H = [Fraction(2 ** x.height_bits(), 2 ** prec) for x in X]
+            up = [x.inflate(2) for x in X]
+            nX, ne = [], []
+            for k in range(lev + 1):
+                acc = None
+                ek = delta
+                if k < lev:
+                    acc = P0 * up[k]
+                    ek += m * delta * H[k] + beta0 * e[k]
+                if k >= 1:
+                    t = P1 * up[k - 1]
+                    acc = t if acc is None else acc + t
+                    ek += m * delta * H[k - 1] + beta1 * e[k - 1]
+                nX.append(norms.scaled_down(acc, prec))
+                ne.append(ek)
+            X, e = nX, ne
+        n = (m - 1) * (2 ** l - 1) + 1
+        D = np.zeros((n, l + 1))
+        for k, x in enumerate(X):
+            cs = x.coeffs()
+            if cs:
+                D[:len(cs), k] = np.array([int(c) for c in cs], dtype=np.float64)
+        D *= 2.0 ** -prec  # exact scaling (no underflow at these magnitudes; checked below)
+        if not np.all(np.isfinite(D)):
+            raise OverflowError("float overflow in the fixed-point Taylor store")
+        ef = np.array([float(x) for x in e]) * (1 + 2.0 ** -50)
+        E0 = np.abs(D) * float(2 * U) + ef[None, :] + 2.0 ** -1000
+        return D, E0, n
+
+    def _float_chain(self):
+        prob = self.prob
+        l = prob.ell
+        m0, sigma = self.m0, self.sigma
+        bm = np.array([float(a + m0 * b) for a, b in zip(prob.f0, prob.f1)])
+        bs = np.array([float(sigma * b) for b in prob.f1])
+        am = np.abs(bm) * (1 + 2.0 ** -50)
+        asg = np.abs(bs) * (1 + 2.0 ** -50)
+        D = [np.ones(1)] + [None] * l
+        A = [np.ones(1)] + [None] * l
+        n = 1
+        m = len(bm)
+        out_len = lambda n: 2 * n + m - 2  # noqa: E731  length of conv(upsample(x), ker), len(x) = n
+
+        def upconv(x, ker):
+            # conv(upsample_2(x), ker) == interleave(conv(x, ker[0::2]), conv(x, ker[1::2])): the same
+            # dot products with the zero terms left out (so the same a-priori error bound), half the work
+            out = np.zeros(out_len(len(x)))
+            out[0::2] = np.convolve(x, ker[0::2])
+            if m > 1:
+                out[1::2] = np.convolve(x, ker[1::2])
+            return out
+
+        for lev in range(1, l + 1):
+            newD, newA = [], []
+            for k in range(lev + 1):
+                acc = accA = None
+                for src, ker, kerA in ((k, bm, am), (k - 1, bs, asg)):
+                    if 0 <= src < lev and D[src] is not None:
+                        c1, c2 = upconv(D[src], ker), upconv(A[src], kerA)
+                        acc = c1 if acc is None else acc + c1
+                        accA = c2 if accA is None else accA + c2
+                newD.append(acc); newA.append(accA)
+            D = newD + [None] * (l - lev)
+            A = newA + [None] * (l - lev)
+            n = len(newD[0])
+        Dm = np.stack(D, axis=1)  # (n, l+1)
+        Aa = np.stack(A, axis=1)
+        if not (np.all(np.isfinite(Dm)) and np.all(np.isfinite(Aa))):
+            raise OverflowError("float overflow in the Taylor store")
+        m = prob.m
+        theta = ((1 + U) * (1 + norms._gamma(2 * m + 1))) ** l - 1
+        assert theta < Fraction(1, 2 ** 30)
+        return Dm, Aa * (float(theta / (1 - theta)) * (1 + 2.0 ** -40)), n
+
 
     def _recentre(self, lo: Fraction, hi: Fraction):
+        """``(d, T, rho)``: float Taylor coefficients at the representable centre, the shift matrix, the radius."""
         mid = (lo + hi) / 2
         x0 = float((mid - self.m0) / self.sigma)
         if abs(x0) < 1e-18:  # avoid subnormal powers (slow); the radius below covers the shift
@@ -244,11 +321,9 @@ class _TaylorStore:
             for k in range(i + 1):
                 T[i, k] = math.comb(i, k) * x0 ** (i - k)
         T[np.abs(T) < 1e-250] = 0.0  # dropped terms are < 1e-250 |D|: covered by the slack
-        aT = np.abs(T)
         # einsum, not BLAS: BLAS threads contend on a small shared machine; same error bound
         d = np.einsum("ij,jk->ik", self.D, T)
-        err = np.einsum("ij,jk->ik", self.B, aT) * (1 + self.g)
-        return d, err, rho
+        return d, T, rho
 
     def _class_sum(self, v):
         if self.pad:
@@ -257,17 +332,30 @@ class _TaylorStore:
         return np.roll(s, self.prob.e % self.ncls)
 
     def bounds(self, lo: Fraction, hi: Fraction):
-        """Per-class rigorous ``(upper, lower)`` float arrays over ``[lo, hi]``."""
-        d, err, rho = self._recentre(lo, hi)
+        """Per-class rigorous ``(upper, lower)`` float arrays over ``[lo, hi]``.
+
+        With ``err = B |T| (1 + g)`` the bound on the re-centred coefficients' error, the
+        weighted sums are taken in the other order, ``err rho^k = B (|T| rho^k) (1 + g)``
+        (non-negative terms, exact identity; the two extra float roundings, relative
+        ``gamma_(l+1)`` each, are covered by the ``1 + 2^-45`` factors).  All sums are of
+        non-negative terms, so relative safety factors cover their rounding.
+        """
+        d, T, rho = self._recentre(lo, hi)
         l = self.prob.ell
         rv = np.array([max(rho ** k, 1e-250) if rho > 0 else (1.0 if k == 0 else 0.0) for k in range(l + 1)]) * (1 + 2.0 ** -45)
-        tot = np.abs(d) + err
-        upn = np.einsum("ij,j->i", tot, rv)
-        tail = np.einsum("ij,j->i", tot[:, 1:], rv[1:])
-        lown = np.maximum(0.0, np.abs(d[:, 0]) - err[:, 0] - tail * (1 + 2.0 ** -45))
+        rt = rv.copy(); rt[0] = 0.0
+        aT = np.abs(T)
+        W = np.stack([aT @ rv, aT[:, 0], aT @ rt], axis=1) * (1 + 2.0 ** -45)  # (l+1, 3)
+        E = np.einsum("ij,jk->ik", self.B, W) * ((1 + self.g) * (1 + 2.0 ** -45))  # err weighted: all, k=0, tail
+        ad = np.abs(d)
+        V = np.einsum("ij,jk->ik", ad, np.stack([rv, rt], axis=1))  # |d| weighted: all, tail
+        upn = V[:, 0] + E[:, 0]
+        tail = (V[:, 1] + E[:, 2]) * (1 + 2.0 ** -45)
+        lown = np.maximum(0.0, ad[:, 0] - E[:, 1] - tail)
         up = self._class_sum(upn) * (1 + 2.0 ** -40) / (1 - self.gK) + self.slack + self.slack_rel
         lw = self._class_sum(lown) * (1 - 2.0 ** -40) / (1 + self.gK) - self.slack - self.slack_rel
-        self.last_mid_sums = self._class_sum(np.abs(d[:, 0]))
+        self.last_mid_sums = self._class_sum(ad[:, 0])
+        self.last_err = float(self._class_sum(E[:, 0]).max())  # estimate only: rounding part of the bound
         return up, lw
 
 
@@ -595,11 +683,12 @@ def _short_bound(x: Fraction) -> Fraction:
 
 
 class _Node:
-    __slots__ = ("lo", "hi", "status", "bound", "hot", "nonhot", "oc")
+    __slots__ = ("lo", "hi", "status", "bound", "hot", "nonhot", "oc", "store")
 
-    def __init__(self, lo, hi, hot=None, nonhot=None, oc=None):
+    def __init__(self, lo, hi, hot=None, nonhot=None, oc=None, store=None):
         self.lo, self.hi = lo, hi
         self.oc = oc
+        self.store = store
         self.status = None  # 'in' | 'out' | 'undecided'
         self.bound = None
         self.hot = hot
@@ -639,9 +728,10 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
             node.status, node.bound = "out", lwj
             return []
     stats["ball_evals"] = stats.get("ball_evals", 0) + 1
-    if prob.store is not None:
-        up, lw = prob.store.bounds(lo, hi)
-        S = prob.store.last_mid_sums
+    st = node.store
+    if st is not None:
+        up, lw = st.bounds(lo, hi)
+        S = st.last_mid_sums
     else:
         up, lw = prob.ball(lo, hi)
         S = prob.last_mid_sums
@@ -662,11 +752,55 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
                 return []
         oc = int(np.argmax(S))
     hot_idx = np.nonzero(up >= 1)[0]
+    if st is not None and st.last_err > SUB_ERR and hi - lo <= 2 * st.sigma / SUB_RATIO \
+            and stats.get("stores", 0) < stats.get("max_stores", 0):
+        # this store's rounding error is what stops the decision: re-expand around this node, in
+        # float while that gains precision, then once in fixed point when too many classes stay hot
+        if not st.final or (st.prec is None and len(hot_idx) > HOTMAX):
+            node.store = _sub_store(prob, st, lo, hi, stats, fixed=st.final)
+            node.status = None
+            return [node]
     if len(hot_idx) <= HOTMAX:
         rest = up.copy()
         rest[hot_idx] = 0
         return _split(node, [int(j) for j in hot_idx], Fraction(float(rest.max())))
     return _split(node, None, None, oc)
+
+
+def _sub_store(prob: _Problem, parent: "_TaylorStore", lo: Fraction, hi: Fraction, stats: dict,
+               fixed: bool = False) -> "_TaylorStore":
+    """A Taylor store centred on ``[lo, hi]`` (a short dyadic centre, sigma a power of 2 >= the half width).
+
+    Only a speed-up: every store gives rigorous bounds; a local one has smaller Taylor
+    coefficients and so a smaller a-priori rounding error."""
+    half = (hi - lo) / 2
+    sigma = Fraction(2) ** math.ceil(math.log2(half))
+    q = sigma / 2 ** 8  # centre on a dyadic grid of sigma/256: short exact rationals
+    mid = (lo + hi) / 2
+    centre = Fraction(math.floor(mid / q)) * q
+    sigma = sigma * 2 if max(hi - centre, centre - lo) > sigma else sigma
+    stats["stores"] = stats.get("stores", 0) + 1
+    if fixed:
+        stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
+        st = prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
+        st.final = True
+        return st
+    st = prob.build_store(centre, sigma)
+    if st.floor > parent.floor / 4:  # no real gain in precision: stop re-expanding below this one
+        st.final = True
+        if st.floor > FIXED_AT:  # float64 has hit its floor here: one fixed-point store for this region
+            stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
+            st = prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
+            st.final = True
+    return st
+
+
+def _fixed_prec(prob: _Problem, centre: Fraction, sigma: Fraction) -> int:
+    """Fractional bits for a fixed-point store: the error recursion grows like ``beta^l`` times the
+    heights, so take 64 bits beyond ``l log2(beta)`` (a speed/precision choice, not part of a proof:
+    the store's own error bound is what the bounds use)."""
+    beta = sum(abs(f0 + centre * f1) + abs(sigma * f1) for f0, f1 in zip(prob.f0, prob.f1))
+    return 64 + max(0, math.ceil(prob.ell * math.log2(max(float(beta), 1.0))))
 
 
 def _split(node, hot, nonhot, oc=None):
@@ -678,11 +812,12 @@ def _split(node, hot, nonhot, oc=None):
         return []
     mid = (lo + hi) / 2
     # nicer split points: a short dyadic-decimal near the middle
-    return [_Node(lo, mid, hot, nonhot, oc), _Node(mid, hi, hot, nonhot, oc)]
+    return [_Node(lo, mid, hot, nonhot, oc, node.store), _Node(mid, hi, hot, nonhot, oc, node.store)]
 
 
 def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[str], None]] = None,
-                  exact_ends: bool = True, use_store: bool = True, max_evals: int = 600) -> RangeResult:
+                  exact_ends: bool = True, use_store: bool = True, max_evals: int = 600,
+                  max_stores: int = MAX_STORES) -> RangeResult:
     """The set of t in ``window`` with ``(1+z)^(gamma+1) | a_t`` and ``N_l(b_gamma(t)) < 1``.
 
     Preconditions: ``family`` is a :class:`Family`, ``gamma >= 0``, ``ell >= 1``;
@@ -707,12 +842,12 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     wlo, whi = to_fraction(window[0]), to_fraction(window[1])
     if not wlo < whi:
         raise SchemeError("window must satisfy lo < hi")
-    stats: dict = {}
+    stats: dict = {"max_stores": max_stores}
     if use_store:
         half = (whi - wlo) / 2
         sigma = Fraction(2) ** math.ceil(math.log2(half))
         prob.store = prob.build_store((wlo + whi) / 2, sigma)
-    todo = [_Node(wlo, whi)]
+    todo = [_Node(wlo, whi, store=prob.store)]
     leaves = []
     while todo:
         if stats.get("ball_evals", 0) >= max_evals:
@@ -733,6 +868,7 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
             prog(f"{frec['name']} C^{gamma}: {len(leaves)} leaves, {len(todo)} pending")
     leaves.sort(key=lambda n: n.lo)
     res = RangeResult(frec, gamma, ell, "interval", (wlo, whi))
+    stats.pop("max_stores", None)
     res.stats = stats
     # group
     i = 0
