@@ -184,7 +184,8 @@ def test_checker_reproves_C2_cover_l12():
     r = tension.certify_range(dfh_tension(), 2, 12, (Fraction(0), Fraction(1, 32)))
     c = r.components[0]
     assert c.lower.t_in < Fraction(18, 1000) and c.upper.t_in > Fraction(1, 48)
-    assert core.check_certificate(P.with_degenerate_lower_end(r.record(), Fraction(0))).ok
+    assert r.record()["components"][0]["lower"]["type"] == "degenerate"
+    assert core.check_certificate(r.record()).ok
 
 
 @pytest.mark.slow
@@ -205,7 +206,7 @@ def test_checker_reproves_l2_range_with_degenerate_end():
     core = pytest.importorskip("subdivcert.checker.core")
     tension = pytest.importorskip("subdivcert.tension")
     r = tension.certify_range(dfh_tension(), 2, 2, (Fraction(0), Fraction(1, 32)))
-    rec = P.with_degenerate_lower_end(r.record(), Fraction(0))
+    rec = r.record()  # the engine produces the degenerate end itself
     assert rec["components"][0]["lower"]["type"] == "degenerate"
     assert core.check_certificate(rec).ok
 

@@ -36,9 +36,11 @@ What is proved (each item re-checkable from the certificate, see
   ``P_j(t) - 1``, an irreducible factor over Q with the root, and a rational
   isolating interval (arb enclosures of all complex roots + a sign change:
   exactly one root in the interval), 20 significant digits.
-* **degenerate ends** are reported as brackets with ``t_out = t0`` where
-  ``N_l(t0) = 1`` exactly; the one-sided local argument of the contract is not
-  produced here (stated in :attr:`End.reason`).
+* **degenerate ends**: where the bracket's outside point t0 has ``N_l(t0) = 1``
+  exactly (e.g. Chaikin at w = 0 in the DFH family), the component is open at t0:
+  the contract's one-sided argument (:func:`_degenerate_ok`) proves ``N_l < 1`` on
+  the punctured side between t0 and the cover; the end is then ``degenerate``
+  (t0 exact), otherwise it stays a bracket.
 
 Only a speed-up, not a proof: the float search that orders the bisection, the
 choice of "hot" classes, the root approximations from arb.
@@ -321,8 +323,8 @@ class _TaylorStore:
             for k in range(i + 1):
                 T[i, k] = math.comb(i, k) * x0 ** (i - k)
         T[np.abs(T) < 1e-250] = 0.0  # dropped terms are < 1e-250 |D|: covered by the slack
-        # einsum, not BLAS: BLAS threads contend on a small shared machine; same error bound
-        d = np.einsum("ij,jk->ik", self.D, T)
+        # BLAS (any summation order, FMA or not) is within the same a-priori bound gamma_(l+1) <= g
+        d = self.D @ T
         return d, T, rho
 
     def _class_sum(self, v):
@@ -346,9 +348,9 @@ class _TaylorStore:
         rt = rv.copy(); rt[0] = 0.0
         aT = np.abs(T)
         W = np.stack([aT @ rv, aT[:, 0], aT @ rt], axis=1) * (1 + 2.0 ** -45)  # (l+1, 3)
-        E = np.einsum("ij,jk->ik", self.B, W) * ((1 + self.g) * (1 + 2.0 ** -45))  # err weighted: all, k=0, tail
+        E = (self.B @ W) * ((1 + self.g) * (1 + 2.0 ** -45))  # err weighted: all, k=0, tail
         ad = np.abs(d)
-        V = np.einsum("ij,jk->ik", ad, np.stack([rv, rt], axis=1))  # |d| weighted: all, tail
+        V = ad @ np.stack([rv, rt], axis=1)  # |d| weighted: all, tail
         upn = V[:, 0] + E[:, 0]
         tail = (V[:, 1] + E[:, 2]) * (1 + 2.0 ** -45)
         lown = np.maximum(0.0, ad[:, 0] - E[:, 1] - tail)
@@ -504,7 +506,7 @@ class ExactEndpoint:
 
 @dataclass
 class End:
-    type: str  # 'bracket' | 'degenerate' | 'window'
+    type: str  # 'bracket' | 'degenerate' (open at t0 = t_out, exact) | 'window'
     t_in: Fraction
     t_out: Fraction
     out_reason: str = "norm"
@@ -512,6 +514,9 @@ class End:
     reason: str = ""  # why no exact endpoint (when exact is None)
 
     def record(self) -> dict:
+        if self.type == "degenerate":  # open at t0 = t_out; the cover reaches t_in = t0 -/+ r
+            side = "right" if self.t_in > self.t_out else "left"
+            return {"type": "degenerate", "t0": fmt_rational(self.t_out), "r": fmt_rational(abs(self.t_in - self.t_out)), "side": side}
         d = {"type": self.type, "t_in": fmt_rational(self.t_in), "t_out": fmt_rational(self.t_out), "out_reason": self.out_reason}
         if self.exact is not None:
             d["exact"] = self.exact.record()
@@ -520,6 +525,8 @@ class End:
         return d
 
     def decimal(self, digits: int = 12) -> str:
+        if self.type == "degenerate":
+            return fmt_decimal(self.t_out, digits)
         if self.exact is not None:
             return fmt_decimal((self.exact.isolating[0] + self.exact.isolating[1]) / 2, digits)
         return fmt_decimal(self.t_in, digits)
@@ -949,6 +956,13 @@ def _make_end(prob: _Problem, leaves, idx: int, direction: int, wlo, whi, exact_
     if not proved:
         if norms.norm_exact(prob.at(t_out), prob.ell) >= 1:
             proved = True
+    # a leaf boundary t0 of the undecided run with N_l(t0) = 1 exactly (nearest first): try the one-sided
+    # argument, which makes the component open at t0 exactly (e.g. Chaikin at w = 0 in the DFH family)
+    for t0 in [x.lo if direction < 0 else x.hi for x in run]:
+        if max(prob.classes(j).value_abs(t0) for j in hot) == 1 and norms.norm_exact(prob.at(t0), prob.ell) == 1:
+            if _degenerate_ok(prob, t0, abs(t_in - t0), 1 if direction < 0 else -1):
+                return End("degenerate", t_in, t0, "norm")
+            break
     if not proved or abs(t_out - t_in) > _tol(t_in):
         return End("bracket", t_in, t_out, "norm", None, reason="outside point not proved: end not resolved")
     end = End("bracket", t_in, t_out, "norm")
@@ -962,6 +976,50 @@ def _make_end(prob: _Problem, leaves, idx: int, direction: int, wlo, whi, exact_
     else:
         end.reason = "exact layer skipped on request"
     return end
+
+
+def _degenerate_ok(prob: _Problem, t0: Fraction, r: Fraction, side: int, max_hot: int = 4 * HOTMAX) -> bool:
+    """The contract's one-sided argument (``docs/certificates.md``, END ``degenerate``):
+    ``N_l < 1`` on ``(t0, t0 + r]`` (side +1) or ``[t0 - r, t0)`` (side -1), given ``N_l(t0) = 1``.
+
+    Classes whose rigorous store bound on ``[t0 - r, t0 + r]`` is < 1 pass (that bound is
+    >= the Taylor bound, which is >= the contract's ``q_0 + sum max(q'_k, 0) r^k``).
+    For the others (at most ``max_hot``, else False: a speed limit, not a disproof) the
+    contract's ``Q_j`` is formed exactly from the integer Taylor rows at ``t0``:
+    rows with ``|d_0| > sum_{k>=1} |d_k| r^k`` keep their sign, the rest are bounded by
+    absolute values; accept iff ``q_0 + sum max(q'_k, 0) r^k < 1``, or ``q_0 = 1`` and
+    ``q'_1 + sum_{k>=2} max(q'_k, 0) r^(k-1) < 0``.  Returns False when not proved.
+    """
+    half = r if r > 0 else Fraction(1)
+    sigma = Fraction(2) ** math.ceil(math.log2(half))
+    st = prob.build_store(t0, sigma)
+    up, _ = st.bounds(t0 - r, t0 + r)
+    hot = [int(j) for j in np.nonzero(up >= 1)[0]]
+    if len(hot) > max_hot:
+        return False
+    l = prob.ell
+    u, v = r.numerator, r.denominator
+    w = [u ** k * v ** (l - k) for k in range(l + 1)]
+    for j in hot:
+        X, den = prob.classes(j).taylor(t0)
+        S = den * v ** l  # Q below is scaled by S: d_{n,k} r^k = X[n][k] w[k] / S
+        Q = [0] * (l + 1)
+        for row in X:
+            sc = [row[k] * w[k] for k in range(l + 1)]
+            if abs(sc[0]) > sum(abs(x) for x in sc[1:]):
+                sg = 1 if sc[0] > 0 else -1
+                Q[0] += abs(sc[0])
+                for k in range(1, l + 1):
+                    Q[k] += sg * sc[k] * side ** k
+            else:
+                for k in range(l + 1):
+                    Q[k] += abs(sc[k])
+        if Q[0] + sum(max(x, 0) for x in Q[1:]) < S:
+            continue
+        if Q[0] == S and Q[1] + sum(max(x, 0) for x in Q[2:]) < 0:
+            continue
+        return False
+    return True
 
 
 def _exact_endpoint(prob, t_in, t_out, hot, direction, run):

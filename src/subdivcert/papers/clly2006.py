@@ -175,10 +175,9 @@ def _row_task(args):
                                        f"in [{x.isolating[0]}, {x.isolating[1]}] = {x.decimal}...")
             else:
                 cd[side] = e.t_in  # the proved-inside end of the bracket
-                lo_b, hi_b = min(e.t_in, e.t_out), max(e.t_in, e.t_out)
-                if lo_b <= 0 <= hi_b and norms.norm_exact(fam.at(0).difference(gamma), ell) == 1:
-                    cd[side] = Fraction(0)
-                    cd[side + "_exact"] = "0 (N_13 = 1 exactly at omega = 0: degenerate end, open at 0)"
+                if e.type == "degenerate":  # proved by the engine (one-sided argument), t0 exact
+                    cd[side] = e.t_out
+                    cd[side + "_exact"] = f"{e.t_out} (N_13 = 1 exactly there: degenerate end, open at {e.t_out})"
                 else:
                     cd[side + "_exact"] = ""
                 cd[side + "_note"] = e.reason

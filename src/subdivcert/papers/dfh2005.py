@@ -627,30 +627,6 @@ def _sec4(ctx, add, shared=None):
     _write_table(ctx, "dfh2005_sec4", ["item", "value"], rows, "DFH 2005 §4: the tension family (exact).")
 
 
-def with_degenerate_lower_end(rec: dict, t0: Fraction) -> dict:
-    """Replace the lower end of the first range component by the contract's ``degenerate`` end at ``t0``.
-
-    The tension engine stops its cover at a tiny ``t_in > t0`` (here ``N_l(b_2(0)) = 1``:
-    Chaikin is exactly on the boundary).  The one-sided argument of the
-    certificate contract (``docs/certificates.md``, END type ``degenerate``)
-    closes the gap ``(t0, t_in]``: ``N_l(t0) = 1`` exactly and the deciding
-    class sums decrease to first order.  We only assemble it; the checker
-    re-proves it (tests/test_dfh2005.py).
-    """
-    if rec.get("kind") != "range" or not rec.get("components"):
-        return rec
-    rec = dict(rec)
-    comps = [dict(c) for c in rec["components"]]
-    c0 = comps[0]
-    lo0 = Fraction(c0["cover"][0][0])
-    if Fraction(rec["window"][0]) == t0 and lo0 > t0:
-        c0["lower"] = {"type": "degenerate", "t0": fmt_rational(t0), "r": fmt_rational(lo0 - t0), "side": "right"}
-        comps[0] = c0
-        rec["components"] = comps
-        rec["claim"] = rec["claim"] + f" (open at {t0}: degenerate end)"
-    return rec
-
-
 def _c2_range(ctx, add, fam, rows, end2, shared):
     """The claim "C^2 for w in (0, 1/48], by l up to 12" for every w of the interval."""
     wq = Fraction(1, 48)
@@ -681,7 +657,7 @@ def _c2_range(ctx, add, fam, rows, end2, shared):
     for ell in range(2, 14):
         r = tension.certify_range(fam, 2, ell, window)
         res[ell] = r
-        rec = with_degenerate_lower_end(r.record(), Fraction(0))
+        rec = r.record()  # the engine closes the w = 0 end itself (degenerate: N_l(b_2(0)) = 1, Chaikin)
         ctx.write_json(_cert_path(f"tension_C2_l{ell}"), rec)
         comps = r.components
         if len(comps) != 1:
