@@ -72,10 +72,10 @@ HYPOTHESES = [
 ]
 
 U = norms.U
+U_F = float(U)
 HOTMAX = 24  # classes handled exactly below a ball evaluation
 SUB_ERR = 1e-9  # a store whose rounding term exceeds this may be re-expanded around a node ...
 SUB_RATIO = 16  # ... once the node is this many times narrower than the store's scale
-FIXED_AT = 1e-7  # a float store that cannot get below this error floor is replaced by a fixed-point one
 MAX_STORES = 48  # default budget of local stores per certify_range call (deterministic)
 _SAFE = 1 + 2.0 ** -40  # float-evaluation safety factor on the final bound formula
 
@@ -207,7 +207,19 @@ class _TaylorStore:
         # the store's precision floor (estimate only, it steers sub-store builds): the largest class sum
         # of the a-priori error E0 at |x| <= 1, which no re-centring inside this store can go below
         self.floor = float(self._class_sum(self.E0.sum(axis=1)).max())
+        self.dsum = float(self._class_sum(np.abs(self.D).sum(axis=1)).max())  # estimate: Taylor-coefficient size
         self.final = False  # True: a sub-store would not be more precise (set by certify_range)
+        self.upgrade = None  # the fixed-point version of this store, once built
+
+    def env0(self) -> float:
+        """Estimate only (steers the store policy): the float64 error floor as sigma -> 0 at the
+        centre, ``theta |b(m0)|^[l]`` (largest class sum); above 1 no float store decides here."""
+        if not hasattr(self, "_env0"):
+            prob = self.prob
+            bm = np.abs(np.array([float(a + self.m0 * b) for a, b in zip(prob.f0, prob.f1)]))
+            env = norms.class_sums_float(norms.iterated_float(bm, prob.ell), prob.e, prob.ell).max()
+            self._env0 = float(env) * prob.c_theta
+        return self._env0
 
     def _fixed_chain(self, prec: int):
         """The Taylor store in fixed-point integers (FLINT), ``prec`` fractional bits: the precision tier.
@@ -759,12 +771,20 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
                 return []
         oc = int(np.argmax(S))
     hot_idx = np.nonzero(up >= 1)[0]
-    if st is not None and st.last_err > SUB_ERR and hi - lo <= 2 * st.sigma / SUB_RATIO \
-            and stats.get("stores", 0) < stats.get("max_stores", 0):
-        # this store's rounding error is what stops the decision: re-expand around this node, in
-        # float while that gains precision, then once in fixed point when too many classes stay hot
-        if not st.final or (st.prec is None and len(hot_idx) > HOTMAX):
-            node.store = _sub_store(prob, st, lo, hi, stats, fixed=st.final)
+    if st is not None and st.last_err > SUB_ERR and stats.get("stores", 0) < stats.get("max_stores", 0):
+        # the store's rounding term may be what stops the decision (speed policy only; every store is rigorous):
+        # re-expand in float around a narrow node while that gains precision; where float64 is hopeless
+        # (error > 1) or at its floor with too many hot classes, switch to a fixed-point store
+        narrow = hi - lo <= 2 * st.sigma / SUB_RATIO
+        new = None
+        if narrow and not st.final:
+            new = _sub_store(prob, st, lo, hi, stats)
+        elif st.prec is None and st.last_err > 1:  # float64 is hopeless here: fixed point if it will be tight
+            new = _fixed_version(prob, st, stats, 1e-9)
+        elif st.prec is None and st.final and len(hot_idx) > HOTMAX:  # float64 at its floor, too many hot classes
+            new = _fixed_version(prob, st, stats, min(st.floor / 16, 1e-3))
+        if new is not None:
+            node.store = new
             node.status = None
             return [node]
     if len(hot_idx) <= HOTMAX:
@@ -774,8 +794,7 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
     return _split(node, None, None, oc)
 
 
-def _sub_store(prob: _Problem, parent: "_TaylorStore", lo: Fraction, hi: Fraction, stats: dict,
-               fixed: bool = False) -> "_TaylorStore":
+def _sub_store(prob: _Problem, parent: "_TaylorStore", lo: Fraction, hi: Fraction, stats: dict) -> "_TaylorStore":
     """A Taylor store centred on ``[lo, hi]`` (a short dyadic centre, sigma a power of 2 >= the half width).
 
     Only a speed-up: every store gives rigorous bounds; a local one has smaller Taylor
@@ -787,19 +806,24 @@ def _sub_store(prob: _Problem, parent: "_TaylorStore", lo: Fraction, hi: Fractio
     centre = Fraction(math.floor(mid / q)) * q
     sigma = sigma * 2 if max(hi - centre, centre - lo) > sigma else sigma
     stats["stores"] = stats.get("stores", 0) + 1
-    if fixed:
-        stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
-        st = prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
-        st.final = True
-        return st
     st = prob.build_store(centre, sigma)
     if st.floor > parent.floor / 4:  # no real gain in precision: stop re-expanding below this one
         st.final = True
-        if st.floor > FIXED_AT:  # float64 has hit its floor here: one fixed-point store for this region
-            stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
-            st = prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
-            st.final = True
     return st
+
+
+def _fixed_version(prob: _Problem, st: "_TaylorStore", stats: dict, target: float) -> Optional["_TaylorStore"]:
+    """The fixed-point store at ``st``'s centre and scale (built once per store, then shared by
+    every node below it), or None when its expected floor, about ``4u`` times the
+    Taylor-coefficient size (``dsum``, estimated from ``st``), is not below ``target``."""
+    if 4 * U_F * (st.dsum + st.floor) >= target:
+        return None
+    if st.upgrade is None:
+        stats["stores"] = stats.get("stores", 0) + 1
+        stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
+        st.upgrade = prob.build_store(st.m0, st.sigma, prec=_fixed_prec(prob, st.m0, st.sigma))
+        st.upgrade.final = st.final
+    return st.upgrade
 
 
 def _fixed_prec(prob: _Problem, centre: Fraction, sigma: Fraction) -> int:
