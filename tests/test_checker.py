@@ -619,3 +619,16 @@ def test_generated_sample_reproves():
     if not GENERATED.is_dir() or not any(GENERATED.rglob("*.json")):
         pytest.skip("no committed certificates")
     assert main(["--all", str(GENERATED.parent), "--sample", "12"]) == 0
+
+
+def test_sample_without_paths_defaults_to_generated(tmp_path, monkeypatch, capsys):
+    """``--sample N`` alone samples ./generated; without that directory: one line, exit 2."""
+    monkeypatch.chdir(tmp_path)
+    assert main(["--sample", "3"]) == 2
+    assert "needs ./generated" in capsys.readouterr().err
+    d = tmp_path / "generated" / "certificates"
+    d.mkdir(parents=True)
+    src = GENERATED / "core"
+    for f in sorted(src.glob("*.json"))[:2]:
+        (d / f.name).write_text(f.read_text())
+    assert main(["--sample", "3"]) == 0

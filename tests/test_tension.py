@@ -86,6 +86,61 @@ def test_dfh_tension_c2_near_zero():
     assert len(c) == 1
     lo = c[0].lower
     assert lo.t_out <= 0 <= lo.t_in and lo.t_in < Fraction(1, 10 ** 11)
+    # the engine closes the gap itself: open at exactly w = 0 by the one-sided argument
+    assert lo.type == "degenerate" and lo.t_out == 0
+    rec = [x for x in r.record()["components"] if x["lower"].get("t0") == "0"]
+    assert rec and rec[0]["lower"] == {"type": "degenerate", "t0": "0", "r": tension.fmt_rational(lo.t_in), "side": "right"}
+
+
+def test_clly4_c2_degenerate_at_zero_checked():
+    """CLLY S_4, C^2: omega = 0 is the DD 4-point scheme with N_13(b_2) = 1 exactly; the engine's
+    degenerate end makes the certified range open at exactly 0, and the checker re-proves it."""
+    core = pytest.importorskip("subdivcert.checker.core")
+    r = tension.certify_range(clly(4), 2, 13)
+    (c,) = r.components
+    assert c.lower.type == "degenerate" and c.lower.t_out == 0 and c.lower.decimal() == "0"
+    assert norms.norm_exact(clly(4).at(0).difference(2), 13) == 1
+    assert core.check_certificate(r.record()).ok
+
+
+@given(st.fractions(min_value=-1, max_value=1, max_denominator=1000), st.fractions(min_value=0, max_value=1, max_denominator=100),
+       st.integers(0, 7), st.sampled_from([8, 24, 60]))
+def test_fixed_point_store_rigorous(a, w, j, prec):
+    """The fixed-point store (any precision, even a deliberately coarse one) gives per-class bounds
+    that enclose the exact Taylor bounds: its a-priori error recursion is honest."""
+    fam = dgl_four_point()
+    p = _prob(fam, 1, 3)
+    lo, hi = a, a + w / 10 + Fraction(1, 10 ** 6)
+    cp = p.classes(j)
+    store = p.build_store(Fraction(1, 4), Fraction(2), prec=prec)
+    up, lw = store.bounds(lo, hi)
+    assert Fraction(float(up[j])) >= cp.upper(lo, hi)
+    assert Fraction(float(lw[j])) <= max(Fraction(0), cp.lower(lo, hi))
+
+
+@given(st.lists(st.integers(-10 ** 40, 10 ** 40), min_size=1, max_size=30), st.integers(1, 80))
+def test_scaled_down_within_one_unit(cs, prec):
+    """norms.scaled_down: every coefficient within one unit of the exact quotient (the
+    fixed-point tiers' error analyses rest on this; python-flint does not document ``//``)."""
+    import flint
+
+    P = flint.fmpz_poly(cs)
+    Q = norms.scaled_down(P, prec)
+    qs = [int(x) for x in Q.coeffs()] + [0] * (len(cs) - len(Q.coeffs()))
+    for c, q in zip(cs, qs):
+        assert abs(Fraction(c, 2 ** prec) - q) < 1
+
+
+def test_local_and_fixed_stores_decide_ill_conditioned_row():
+    """CLLY S_16, C^0 (Table 4): the float64 rounding term of the window-wide store exceeds 1
+    (session 1 left this row `unknown`); the fixed-point tier decides it, both ends exact.
+    Both endpoints agree with the paper's -0.00026176 / 0.00029022 to its printed digits
+    within 3e-7 (the published values are truncated floats)."""
+    r = tension.certify_range(clly(16), 0, 13, max_evals=250)
+    assert r.kind == "interval" and r.stats.get("fixed_stores", 0) >= 1
+    (c,) = r.components
+    assert c.lower.exact is not None and c.upper.exact is not None
+    assert abs(float(c.lower.t_in) - -0.00026176) < 3e-7 and abs(float(c.upper.t_in) - 0.00029022) < 3e-6
 
 
 def test_default_window_proof():

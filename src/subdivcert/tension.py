@@ -42,14 +42,24 @@ What is proved (each item re-checkable from the certificate, see
   the punctured side between t0 and the cover; the end is then ``degenerate``
   (t0 exact), otherwise it stays a bracket.
 
-Only a speed-up, not a proof: the float search that orders the bisection, the
-choice of "hot" classes, the root approximations from arb.
+Precision tiers (each gives rigorous bounds; which one is used is a speed policy only):
 
-Known limitation: for large masks with strong cancellation (CLLY S_L, L >~ 14 at
-high gamma) the float enclosures carry an a-priori error ``theta * |b|^[l]`` that
-can exceed 1, so no interval is decided.  A deterministic budget ``max_evals``
-(all-class bound evaluations) then stops the search and the result has kind
-``unknown``: nothing is claimed beyond the components that were fully proved.
+1. the window-wide float64 Taylor store (:class:`_TaylorStore`);
+2. local float64 stores, re-expanded around a node once it is ``SUB_RATIO`` times
+   narrower than its store and the store's rounding term still exceeds ``SUB_ERR``
+   (the a-priori term ``theta (|b(m)| + sigma |b1|)^[l]`` shrinks with sigma);
+3. fixed-point FLINT stores (``prec`` fractional bits, :meth:`_TaylorStore._fixed_chain`),
+   built once per store and shared below it, where float64 is hopeless (rounding
+   term > 1: CLLY S_L for L >= 12, where ``|b|^[13]`` class sums reach 1e12-1e14) or
+   at its floor with more than ``HOTMAX`` hot classes;
+4. exact integer Taylor bounds for the few hot classes near an endpoint.
+
+A deterministic budget ``max_evals`` (all-class bound evaluations) and ``max_stores``
+still bound the work; when exhausted the result has kind ``unknown`` and nothing is
+claimed beyond the components that were fully proved.
+
+Only a speed-up, not a proof: the float search that orders the bisection, the
+choice of "hot" classes and of the precision tier, the root approximations from arb.
 """
 from __future__ import annotations
 

@@ -31,7 +31,8 @@ def _parser() -> argparse.ArgumentParser:
                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("paths", nargs="*", metavar="PATH", help="certificate JSON files")
     p.add_argument("--all", metavar="DIR", action="append", default=[], help="every certificate (*.json) under DIR")
-    p.add_argument("--sample", type=int, metavar="N", help="a deterministic sample of about N files (see sample())")
+    p.add_argument("--sample", type=int, metavar="N",
+                   help="a deterministic sample of about N files (see sample()); without paths it samples ./generated")
     p.add_argument("--verbose", "-v", action="store_true", help="print every re-proved sub-claim")
     return p
 
@@ -98,6 +99,11 @@ def main(argv=None) -> int:
     if args.sample is not None and args.sample < 1:
         print("subdivcert.checker: --sample must be >= 1", file=sys.stderr)
         return 2
+    if args.sample is not None and not args.paths and not args.all:
+        args.all = ["generated"]  # `--sample N` alone samples the regenerated tree
+        if not Path("generated").is_dir():
+            print("subdivcert.checker: --sample without paths needs ./generated (or give --all DIR)", file=sys.stderr)
+            return 2
     try:
         found, skipped = _collect(args.all)
     except CertificateFormatError as e:
