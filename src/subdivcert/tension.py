@@ -781,7 +781,9 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
                 return []
         oc = int(np.argmax(S))
     hot_idx = np.nonzero(up >= 1)[0]
-    if st is not None and st.last_err > SUB_ERR and stats.get("stores", 0) < stats.get("max_stores", 0):
+    # does the rounding term (not the Taylor tail, which bisection shrinks) block the decision?
+    blocked = st is not None and st.last_err > SUB_ERR and (umax - st.last_err < 1 or lmax + st.last_err >= 1)
+    if blocked and stats.get("stores", 0) < stats.get("max_stores", 0):
         # the store's rounding term may be what stops the decision (speed policy only; every store is rigorous):
         # re-expand in float around a narrow node while that gains precision; where float64 is hopeless
         # (error > 1) or at its floor with too many hot classes, switch to a fixed-point store
