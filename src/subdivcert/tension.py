@@ -818,9 +818,16 @@ def _sub_store(prob: _Problem, parent: "_TaylorStore", lo: Fraction, hi: Fractio
     centre = Fraction(math.floor(mid / q)) * q
     sigma = sigma * 2 if max(hi - centre, centre - lo) > sigma else sigma
     stats["stores"] = stats.get("stores", 0) + 1
-    st = prob.build_store(centre, sigma)
-    if st.floor > parent.floor / 4:  # no real gain in precision: stop re-expanding below this one
-        st.final = True
+    if parent.prec is not None:  # never step down a precision tier
+        stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
+        st = prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
+    else:
+        st = prob.build_store(centre, sigma)
+    if st.floor > parent.floor / 4:
+        # no real gain in precision: the parent is as good as it gets; mark it final and keep it, so
+        # that its other nodes share it (and its one fixed-point version, if that is needed)
+        parent.final = True
+        return parent
     return st
 
 

@@ -31,8 +31,8 @@ from ..ledger import Claim
 PAPER = "CLLY2006"
 ELL = 13  # "By computing ||(1/2 S_L)^13|| < 1 with MAPLE 8, digits = 15" (Table 4 caption, p. 358)
 PUBLISHED_DIGITS = 8  # Table 4 prints 8 decimals
-# all-class bound evaluations per row before giving up (deterministic budget; certified rows need ~100)
-TABLE4_MAX_EVALS = 250
+# all-class bound evaluations per row before giving up (deterministic budget; certified rows need 30-220)
+TABLE4_MAX_EVALS = 400
 
 # ------------------------------------------------------------------ Table 4 (p. 358), as printed
 # {L: {gamma: (lower, upper)}}; ("frac", "1/4") is a printed single value (a point).
