@@ -218,18 +218,8 @@ class _TaylorStore:
         # of the a-priori error E0 at |x| <= 1, which no re-centring inside this store can go below
         self.floor = float(self._class_sum(self.E0.sum(axis=1)).max())
         self.dsum = float(self._class_sum(np.abs(self.D).sum(axis=1)).max())  # estimate: Taylor-coefficient size
-        self.final = False  # True: a sub-store would not be more precise (set by certify_range)
+        self.final = False  # True: a sub-store would not be more precise (set by the store policy)
         self.upgrade = None  # the fixed-point version of this store, once built
-
-    def env0(self) -> float:
-        """Estimate only (steers the store policy): the float64 error floor as sigma -> 0 at the
-        centre, ``theta |b(m0)|^[l]`` (largest class sum); above 1 no float store decides here."""
-        if not hasattr(self, "_env0"):
-            prob = self.prob
-            bm = np.abs(np.array([float(a + self.m0 * b) for a, b in zip(prob.f0, prob.f1)]))
-            env = norms.class_sums_float(norms.iterated_float(bm, prob.ell), prob.e, prob.ell).max()
-            self._env0 = float(env) * prob.c_theta
-        return self._env0
 
     def _fixed_chain(self, prec: int):
         """The Taylor store in fixed-point integers (FLINT), ``prec`` fractional bits: the precision tier.
