@@ -123,6 +123,7 @@ class _Problem:
         self.M = 2 ** ell
         self._cls: dict[int, "ClassPolys"] = {}
         self.store = None
+        self.max_stores = MAX_STORES  # budget of local stores (set per call by certify_range)
         self._mats: dict = {}
         self.b1abs = np.abs(np.array([float(c) for c in self.f1]))
         # a-priori constants (exact), see the module docstring
@@ -773,7 +774,7 @@ def _decide(prob: _Problem, node: _Node, stats: dict) -> list:
     hot_idx = np.nonzero(up >= 1)[0]
     # does the rounding term (not the Taylor tail, which bisection shrinks) block the decision?
     blocked = st is not None and st.last_err > SUB_ERR and (umax - st.last_err < 1 or lmax + st.last_err >= 1)
-    if blocked and stats.get("stores", 0) < stats.get("max_stores", 0):
+    if blocked and stats.get("stores", 0) < prob.max_stores:
         # the store's rounding term may be what stops the decision (speed policy only; every store is rigorous):
         # re-expand in float around a narrow node while that gains precision; where float64 is hopeless
         # (error > 1) or at its floor with too many hot classes, switch to a fixed-point store
@@ -809,8 +810,7 @@ def _sub_store(prob: _Problem, parent: "_TaylorStore", lo: Fraction, hi: Fractio
     sigma = sigma * 2 if max(hi - centre, centre - lo) > sigma else sigma
     stats["stores"] = stats.get("stores", 0) + 1
     if parent.prec is not None:  # never step down a precision tier
-        stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
-        st = prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
+        st = _build_fixed(prob, centre, sigma, stats)
     else:
         st = prob.build_store(centre, sigma)
     if st.floor > parent.floor / 4:
@@ -829,10 +829,14 @@ def _fixed_version(prob: _Problem, st: "_TaylorStore", stats: dict, target: floa
         return None
     if st.upgrade is None:
         stats["stores"] = stats.get("stores", 0) + 1
-        stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
-        st.upgrade = prob.build_store(st.m0, st.sigma, prec=_fixed_prec(prob, st.m0, st.sigma))
+        st.upgrade = _build_fixed(prob, st.m0, st.sigma, stats)
         st.upgrade.final = st.final
     return st.upgrade
+
+
+def _build_fixed(prob: _Problem, centre: Fraction, sigma: Fraction, stats: dict) -> "_TaylorStore":
+    stats["fixed_stores"] = stats.get("fixed_stores", 0) + 1
+    return prob.build_store(centre, sigma, prec=_fixed_prec(prob, centre, sigma))
 
 
 def _fixed_prec(prob: _Problem, centre: Fraction, sigma: Fraction) -> int:
@@ -882,7 +886,8 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     wlo, whi = to_fraction(window[0]), to_fraction(window[1])
     if not wlo < whi:
         raise SchemeError("window must satisfy lo < hi")
-    stats: dict = {"max_stores": max_stores}
+    stats: dict = {}
+    prob.max_stores = max_stores
     if use_store:
         half = (whi - wlo) / 2
         sigma = Fraction(2) ** math.ceil(math.log2(half))
@@ -908,7 +913,6 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
             prog(f"{frec['name']} C^{gamma}: {len(leaves)} leaves, {len(todo)} pending")
     leaves.sort(key=lambda n: n.lo)
     res = RangeResult(frec, gamma, ell, "interval", (wlo, whi))
-    stats.pop("max_stores", None)
     res.stats = stats
     # group
     i = 0
