@@ -1,7 +1,7 @@
 """The ``subdivcert`` command line (also ``python -m subdivcert``).
 
 Commands: ``list``, ``analyze``, ``norm``, ``range``, ``holder``,
-``reproduce``, ``check``.  Every command has ``--help`` with an example.
+``reproduce``, ``check``, ``diff`` (parsed and run by :mod:`subdivcert.diff`).  Every command has ``--help`` with an example.
 
 Exit codes (documented in README.md):
 
@@ -616,6 +616,15 @@ def cmd_check(args, extra) -> int:
     return int(rc or 0)
 
 
+# -------------------------------------------------------------------- diff
+def cmd_diff(argv) -> int:
+    """``subdivcert diff OLD NEW``: its argument parser and logic live in :mod:`subdivcert.diff`
+    (exit 0 no semantic change, 1 semantic change, 2 bad input)."""
+    from .diff import main as diff_main
+
+    return diff_main(argv, prog="subdivcert diff")
+
+
 # -------------------------------------------------------------------- main
 EPILOGS = {
     "list": "example:\n  subdivcert list\n  subdivcert list --json",
@@ -701,6 +710,9 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("paths", nargs="*", metavar="PATH")
     a.add_argument("--all", metavar="DIR", help="every certificate under DIR")
     a.add_argument("--sample", type=int, metavar="N", help="a deterministic sample of N certificates")
+
+    # listed here for `subdivcert --help`; main() hands `diff ...` to subdivcert.diff before parsing
+    sub.add_parser("diff", help="compare two generated/ trees semantically (subdivcert diff --help)", add_help=False)
     return p
 
 
@@ -730,6 +742,7 @@ def main(argv=None) -> int:
     from .schemes import SchemeError
 
     argv = list(sys.argv[1:] if argv is None else argv)
+    raw_argv = list(argv)
     # a negative number or a mask like "-1/16,0,9/16,..." is a value, not an option:
     # a leading space keeps argparse from reading it as one (parsers strip it again)
     argv = [" " + a if _NEGATIVE_VALUE_RE.match(a) else a for a in argv]
@@ -743,6 +756,9 @@ def main(argv=None) -> int:
         prev = None
     cmd = "subdivcert"
     try:
+        if raw_argv[:1] == ["diff"]:  # subdivcert.diff parses its own arguments
+            cmd = "subdivcert diff"
+            return cmd_diff(raw_argv[1:])
         parser = build_parser()
         if argv[:1] == ["check"]:
             args, extra = parser.parse_known_args(argv)

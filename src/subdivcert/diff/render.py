@@ -24,10 +24,10 @@ def headline(report) -> str:
     sem = sum(n[c] for c in SEMANTIC)
     rest = [f"{n[c]} {TITLES[c]}" for c in ("proof", "bytes") if n[c]]
     if sem == 0:
-        tail = f"{report.files} files compared" + ("; " + ", ".join(rest) if rest else ", byte-identical" if not report.changes else "")
+        tail = f"{report.files} file{'s' * (report.files != 1)} compared" + ("; " + ", ".join(rest) if rest else ", byte-identical" if not report.changes else "")
         return f"no semantic change ({tail})"
     parts = ", ".join(f"{n[c]} {TITLES[c]}" for c in CLASSES[:4] if n[c])
-    return f"{sem} semantic change{'s' * (sem != 1)} ({parts})" + ("; " + ", ".join(rest) if rest else "") + f"; {report.files} files compared"
+    return f"{sem} semantic change{'s' * (sem != 1)} ({parts})" + ("; " + ", ".join(rest) if rest else "") + f"; {report.files} file{'s' * (report.files != 1)} compared"
 
 
 def _cut(s, n: int) -> str:
