@@ -28,10 +28,22 @@ def test_regeneration_matches_committed(tmp_path):
     r = subprocess.run([sys.executable, "-m", "subdivcert", "reproduce", "--out", str(out), "--jobs", "2"],
                        cwd=ROOT, capture_output=True, text=True, timeout=1800)
     assert r.returncode == 0, r.stderr[-2000:]
-    committed, fresh = _tree(GEN), _tree(out)
-    assert committed == fresh, f"file sets differ: only committed {set(committed) - set(fresh)}, only fresh {set(fresh) - set(committed)}"
-    differing = [f for f in committed if not filecmp.cmp(GEN / f, out / f, shallow=False)]
-    assert not differing, f"regenerated files differ from the committed ones: {differing[:20]}"
+    assert_same_tree(GEN, out)
+
+
+def assert_same_tree(committed: Path, fresh: Path) -> None:
+    """The two trees are equal byte for byte (determinism is a promise); when they are not,
+    the failure message is the `subdivcert diff` report: which claims changed, how, by how much."""
+    from subdivcert.diff import DiffInputError, diff_paths
+
+    names = _tree(committed)
+    same = names == _tree(fresh) and all(filecmp.cmp(committed / f, fresh / f, shallow=False) for f in names)
+    if not same:
+        try:
+            summary = diff_paths(committed, fresh).text()
+        except DiffInputError as e:
+            summary = f"(subdivcert diff could not compare the trees: {e})"
+        pytest.fail(f"regeneration does not reproduce {committed} byte for byte:\n{summary}", pytrace=False)
 
 
 def test_manifest_hashes_match_files():
