@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
 JOBS   ?= 2
 
-.PHONY: all install reproduce-tables test test-fast bench report verify-all clean
+.PHONY: all install reproduce-tables test test-fast bench report verify-all ci-certificates clean
 
 all: reproduce-tables
 
@@ -38,6 +38,11 @@ report: $(STAMP)
 
 verify-all: $(STAMP)
 	$(PY) -m subdivcert check --all generated
+
+# regenerate into a temporary folder, re-prove, diff against generated/ (docs/ci.md);
+# e.g. make ci-certificates CI_ARGS="--only core"
+ci-certificates: $(STAMP)
+	scripts/ci-certificates.sh --python $(PY) --jobs $(JOBS) $(CI_ARGS)
 
 clean:
 	rm -rf build .pytest_cache
