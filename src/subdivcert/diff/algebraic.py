@@ -23,22 +23,69 @@ square-free part, which has a simple root there) until they are disjoint and
 the enclosure ``b - a ∈ [J.lo - I.hi, J.hi - I.lo]`` is relatively narrow.
 The enclosure is proved; its width only decides how many digits are printed.
 
-The polynomial arithmetic (gcd, square-free part, Sturm counting) is the
-checker's standard-library ``tpoly``, reused here rather than written twice.
+Polynomial arithmetic is exact ``flint.fmpq_poly`` (gcd, square-free part, the Sturm
+sequence; Sturm 1829, e.g. Basu-Pollack-Roy, *Algorithms in Real Algebraic Geometry*,
+Thm 2.50).  The checker has its own standard-library Sturm counting (``checker.tpoly``);
+this module is on the toolkit side and uses FLINT because a diff may meet hundreds of
+degree-13 endpoints with 150-digit coefficients (Fraction Euclid: 0.2 s each; FLINT: 7 ms).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Optional, Sequence
 
-from ..checker.tpoly import count_roots, evaluate, gcd, squarefree, trim
+import flint
 
 MAX_BISECTIONS = 4000  # per number; two different algebraic numbers separate long before (a hang guard)
 
 
 class NotIsolated(ValueError):
     """The interval does not hold exactly one root of the polynomial (a malformed record)."""
+
+
+def _fq(x: Fraction) -> "flint.fmpq":
+    return flint.fmpq(x.numerator, x.denominator)
+
+
+def _qpoly(p: Sequence[Fraction]) -> "flint.fmpq_poly":
+    return flint.fmpq_poly([_fq(Fraction(c)) for c in p])
+
+
+def _squarefree(f: "flint.fmpq_poly") -> "flint.fmpq_poly":
+    g = f.gcd(f.derivative())
+    return f if g.degree() < 1 else f // g
+
+
+def _sign(f: "flint.fmpq_poly", x: Fraction) -> int:
+    v = f(_fq(x))
+    return (v > 0) - (v < 0)
+
+
+def _sturm(sq: "flint.fmpq_poly") -> list:
+    """The Sturm sequence ``sq, sq', -rem, ...`` of a square-free polynomial of degree >= 1."""
+    seq = [sq, sq.derivative()]
+    while seq[-1].degree() > 0:
+        seq.append(-(seq[-2] % seq[-1]))
+    return seq
+
+
+def _variations(seq: list, x: Fraction) -> int:
+    s = [v for v in (_sign(q, x) for q in seq) if v]
+    return sum(1 for a, b in zip(s, s[1:]) if a != b)
+
+
+def count_roots(f: "flint.fmpq_poly", a: Fraction, b: Fraction) -> int:
+    """Exactly: the number of distinct real roots of ``f`` (not zero) in the closed ``[a, b]``, ``a <= b``.
+
+    For square-free ``sq`` with Sturm sequence ``seq``, ``V(a) - V(b)`` counts the roots in
+    ``(a, b]`` (V is right-continuous at a simple root), plus one if ``a`` is a root."""
+    assert f != 0 and a <= b
+    if f.degree() < 1:
+        return 0
+    sq = _squarefree(f)
+    seq = _sturm(sq)
+    return _variations(seq, a) - _variations(seq, b) + (1 if _sign(sq, a) == 0 else 0)
 
 
 @dataclass(frozen=True)
@@ -54,25 +101,29 @@ class AlgebraicNumber:
     poly: tuple[Fraction, ...]
     lo: Fraction
     hi: Fraction
+    sq: object = field(default=None, compare=False, repr=False)  # square-free part of poly (fmpq_poly, cached)
 
     @staticmethod
     def rational(q) -> "AlgebraicNumber":
         q = Fraction(q)
-        return AlgebraicNumber((-q, Fraction(1)), q, q)
+        return AlgebraicNumber((-q, Fraction(1)), q, q, _qpoly([-q, Fraction(1)]))
 
     @staticmethod
     def from_record(poly: Sequence, lo, hi) -> "AlgebraicNumber":
         """Check and build; raises :class:`NotIsolated` unless ``[lo, hi]`` isolates one root."""
-        p = trim([Fraction(c) for c in poly])
+        p = [Fraction(c) for c in poly]
+        while p and p[-1] == 0:
+            p.pop()
         lo, hi = Fraction(lo), Fraction(hi)
         if len(p) < 2:
             raise NotIsolated("the defining polynomial is constant")
         if lo > hi:
             raise NotIsolated(f"empty isolating interval [{lo}, {hi}]")
-        n = count_roots(p, lo, hi)
+        sq = _squarefree(_qpoly(p))
+        n = count_roots(sq, lo, hi)
         if n != 1:
             raise NotIsolated(f"the isolating interval holds {n} roots of the defining polynomial, not 1")
-        return AlgebraicNumber(tuple(p), lo, hi)
+        return AlgebraicNumber(tuple(p), lo, hi, sq)
 
     def exact_rational(self) -> Optional[Fraction]:
         """The number itself when it is rational and already pinned down (``lo == hi``, a linear
@@ -81,9 +132,8 @@ class AlgebraicNumber:
             return self.lo
         if len(self.poly) == 2:
             return -self.poly[0] / self.poly[1]
-        sq = squarefree(list(self.poly))
         for x in (self.lo, self.hi):
-            if evaluate(sq, x) == 0:
+            if _sign(self.sq, x) == 0:
                 return x
         return None
 
@@ -92,19 +142,18 @@ class AlgebraicNumber:
         q = self.exact_rational()
         if q is not None:
             return AlgebraicNumber.rational(q) if (self.lo, self.hi) != (q, q) else self
-        sq = squarefree(list(self.poly))
         lo, hi = self.lo, self.hi
-        s_lo = evaluate(sq, lo) > 0  # the root is simple in sq and interior: sq changes sign on [lo, hi]
+        s_lo = _sign(self.sq, lo)  # the root is simple in sq and interior: sq changes sign on [lo, hi]
         for _ in range(steps):
             m = (lo + hi) / 2
-            v = evaluate(sq, m)
+            v = _sign(self.sq, m)
             if v == 0:
-                return AlgebraicNumber(self.poly, m, m)
-            if (v > 0) == s_lo:
+                return AlgebraicNumber(self.poly, m, m, self.sq)
+            if v == s_lo:
                 lo = m
             else:
                 hi = m
-        return AlgebraicNumber(self.poly, lo, hi)
+        return AlgebraicNumber(self.poly, lo, hi, self.sq)
 
     def narrowed(self, rel: Fraction) -> "AlgebraicNumber":
         """Refined until ``hi - lo <= rel * max(|lo|, |hi|)`` (or exact); a hang guard caps the bisections."""
@@ -121,8 +170,8 @@ def same_number(a: AlgebraicNumber, b: AlgebraicNumber) -> bool:
     lo, hi = max(a.lo, b.lo), min(a.hi, b.hi)
     if lo > hi:
         return False
-    g = gcd(list(a.poly), list(b.poly))
-    return len(g) > 1 and count_roots(g, lo, hi) >= 1
+    g = _qpoly(a.poly).gcd(_qpoly(b.poly))
+    return g.degree() >= 1 and count_roots(g, lo, hi) >= 1
 
 
 def difference(a: AlgebraicNumber, b: AlgebraicNumber, rel: Fraction = Fraction(1, 1000)) -> tuple[Fraction, Fraction]:

@@ -31,8 +31,7 @@ from typing import Optional
 
 from ..checker import parse
 from ..checker.result import CertificateFormatError
-from ..checker.tpoly import count_roots
-from .algebraic import AlgebraicNumber, NotIsolated, difference, same_number
+from .algebraic import AlgebraicNumber, NotIsolated, count_roots, difference, same_number
 from .change import Change, DiffInputError, enclosure, rat, signed_rational
 
 FORMAT_PREFIX = "subdivcert-cert/"
@@ -107,7 +106,7 @@ def end_value(end: dict, what: str) -> EndValue:
 def _inside(a: AlgebraicNumber, lo: Fraction, hi: Fraction) -> bool:
     """Exactly: is the number in ``[lo, hi]``?  (A root of its polynomial in the overlap of the intervals.)"""
     L, H = max(a.lo, lo), min(a.hi, hi)
-    return L <= H and count_roots(list(a.poly), L, H) >= 1
+    return L <= H and count_roots(a.sq, L, H) >= 1
 
 
 def _move(a: AlgebraicNumber, b: AlgebraicNumber) -> tuple[str, dict]:
