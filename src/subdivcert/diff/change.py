@@ -82,7 +82,7 @@ def signed_rational(d) -> str:
     s = ("+" if d > 0 else "") + str(d)
     if len(s) <= 40:
         return s
-    return enclosure(d, d, 4, force=True) + f" (exactly a {len(s)}-character rational)"
+    return enclosure(d, d, 4, force=True) + f" (encloses the exact {len(s)}-character rational)"
 
 
 def enclosure(lo, hi, digits: int = 3, force: bool = False) -> str:

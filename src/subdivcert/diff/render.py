@@ -37,17 +37,31 @@ def _cut(s, n: int) -> str:
     return s if len(s) <= n else s[: n - 6] + " [cut]"
 
 
+def _pair(old, new, n: int) -> tuple[str, str]:
+    """Old and new cut to ``n`` characters; two long texts that share a long beginning are shown
+    from a little before their first difference (``...`` marks what is left out)."""
+    if old is None or new is None:
+        return _cut(old, n), _cut(new, n)
+    a, b = str(old).replace("\n", " "), str(new).replace("\n", " ")
+    k = next((i for i, (x, y) in enumerate(zip(a, b)) if x != y), min(len(a), len(b)))
+    if max(len(a), len(b)) > n and k > 24:
+        a, b = "..." + a[k - 16:], "..." + b[k - 16:]
+    return _cut(a, n), _cut(b, n)
+
+
 def text(report) -> str:
     lines = [f"subdivcert diff {report.old} {report.new}"]
     for c in report.changes:
         loc = " ".join(x for x in (c.file, c.where) if x)
         head = f"[{TITLES[c.cls]}] {loc}: {c.what}" if c.what else f"[{TITLES[c.cls]}] {loc}"
         if c.old is not None or c.new is not None:
-            one = f"{head}: {_cut(c.old, 70) or '-'} -> {_cut(c.new, 70) or '-'}"
+            o, n = _pair(c.old, c.new, 70)
+            one = f"{head}: {o or '-'} -> {n or '-'}"
             if len(one) <= 150:
                 lines.append(one)
             else:
-                lines += [head, f"    old: {_cut(c.old, 300) or '-'}", f"    new: {_cut(c.new, 300) or '-'}"]
+                o, n = _pair(c.old, c.new, 300)
+                lines += [head, f"    old: {o or '-'}", f"    new: {n or '-'}"]
         else:
             lines.append(head)
         if c.detail:
@@ -80,8 +94,9 @@ def markdown(report) -> str:
             continue
         table = ["| file | where | what | old | new | detail |", "| --- | --- | --- | --- | --- | --- |"]
         for c in rows[:MD_ROWS_PER_CLASS]:
+            o, n_ = _pair(c.old, c.new, 120)
             where = c.where + (f" (cited by {', '.join(c.claims[:3])}{' …' if len(c.claims) > 3 else ''})" if c.claims and cls != "bytes" else "")
-            table.append(f"| `{_md(c.file, 80)}` | {_md(where)} | {_md(c.what, 40)} | {_md(c.old)} | {_md(c.new)} | {_md(c.detail, 160)} |")
+            table.append(f"| `{_md(c.file, 80)}` | {_md(where)} | {_md(c.what, 40)} | {_md(o)} | {_md(n_)} | {_md(c.detail, 160)} |")
         if len(rows) > MD_ROWS_PER_CLASS:
             table.append(f"| … | {len(rows) - MD_ROWS_PER_CLASS} more: run `subdivcert diff` locally | | | | |")
         if cls in SEMANTIC:

@@ -147,7 +147,7 @@ def cell_change(file: str, where: str, column: str, old: str, new: str) -> Chang
     cls = "proof" if column in PROOF_COLUMNS else "value"
     detail = ""
     if _RATIONAL.match(old) and _RATIONAL.match(new):
-        detail = f"changed by {signed_rational(Fraction(new) - Fraction(old))} (exact)"
+        detail = f"changed by {signed_rational(Fraction(new) - Fraction(old))}"
     elif _DECIMAL.match(old) and _DECIMAL.match(new):
         try:
             with localcontext() as ctx:

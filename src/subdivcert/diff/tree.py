@@ -29,7 +29,7 @@ from ..checker import parse
 from ..checker.result import CertificateFormatError
 from .algebraic import AlgebraicNumber, NotIsolated, difference, same_number
 from .certs import compare_certificates, is_certificate, number_text
-from .change import Change, DiffInputError, enclosure, sort_key
+from .change import Change, DiffInputError, enclosure, signed_rational, sort_key
 from .tables import compare_tables, ledger_certificates
 
 MANIFEST = "MANIFEST.json"
@@ -194,7 +194,7 @@ def compare_json(file: str, old, new, path: str = "") -> list[Change]:
     if isinstance(old, str) and isinstance(new, str) and not isinstance(old, _Float) and not isinstance(new, _Float):
         try:
             d = parse.rational(new, path) - parse.rational(old, path)
-            detail = f"changed by {enclosure(d, d)} (exact)"
+            detail = f"changed by {signed_rational(d)}"
         except CertificateFormatError:
             pass
     return [Change("value", file, path, "value", _short(old), _short(new), detail)]
