@@ -269,6 +269,8 @@ def test_json_and_markdown(old, new, capsys):
     assert main(["--json", str(old), str(new)]) == 1
     obj = json.loads(capsys.readouterr().out)
     assert obj["schema"] == "subdivcert-diff/1" and obj["semantic"] is True
+    assert set(obj) == {"schema", "old", "new", "files_compared", "semantic", "counts", "changes"}  # docs/ci.md
+    assert {k for c in obj["changes"] for k in c} <= {"class", "file", "where", "what", "old", "new", "detail", "claims", "exact"}
     assert obj["counts"] == {"verdict": 1, "value": 0, "added": 0, "removed": 0, "proof": 1, "bytes": 0}
     assert [c["class"] for c in obj["changes"]] == ["verdict", "proof"]
     assert main(["--markdown", str(old), str(new)]) == 1
@@ -464,3 +466,13 @@ def test_ci_recipe_fails_when_a_certificate_does_not_reprove(tmp_path):
 def test_ci_recipe_bad_input(args, message):
     r = _script(*args)
     assert r.returncode == 2 and message in r.stderr and len(r.stderr.splitlines()) == 1, r.stderr
+
+
+def test_example_workflow_calls_the_tested_script():
+    """docs/github-actions-certificates.yml cannot run here: it must call the script with options it accepts."""
+    wf = (ROOT / "docs" / "github-actions-certificates.yml").read_text()
+    runs = [line.split("run:", 1)[1].strip() for line in wf.splitlines() if line.strip().startswith("run: scripts/ci-certificates.sh")]
+    assert runs, "the workflow does not run scripts/ci-certificates.sh"
+    helptext = _script("--help").stdout
+    for opt in (w for w in runs[0].split() if w.startswith("--")):
+        assert f"  {opt}" in helptext, opt
