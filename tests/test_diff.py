@@ -277,6 +277,7 @@ def test_json_and_markdown(old, new, capsys):
     md = capsys.readouterr().out
     assert md.startswith("### subdivcert diff: 1 semantic change (1 verdict)")
     assert "| `claims.csv` | CLLY2006 T4-L13-C4 | status | differs | reproduced |" in md
+    assert "|  (cited by" not in md
     assert "<details><summary>proof only (1)</summary>" in md
 
 
@@ -329,10 +330,15 @@ def _corrupt_csv(t):
     (t / "claims.csv").write_text((t / "claims.csv").read_text() + "CLLY2006,extra\n")
 
 
+def _unknown_manifest(t):
+    (t / "MANIFEST.json").write_text('["not", "a", "manifest"]\n')
+
+
 BAD = [
     (_corrupt_json, "corrupt JSON"),
     (_other_schema, "two different schema versions"),
-    (_other_manifest, "unknown manifest format"),
+    (_other_manifest, "two different schema versions"),
+    (_unknown_manifest, "corrupt manifest"),
     (_float_rational, "expected an exact rational"),
     (_corrupt_csv, "corrupt CSV"),
 ]

@@ -95,7 +95,7 @@ def markdown(report) -> str:
         table = ["| file | where | what | old | new | detail |", "| --- | --- | --- | --- | --- | --- |"]
         for c in rows[:MD_ROWS_PER_CLASS]:
             o, n_ = _pair(c.old, c.new, 120)
-            where = c.where + (f" (cited by {', '.join(c.claims[:3])}{' …' if len(c.claims) > 3 else ''})" if c.claims and cls != "bytes" else "")
+            where = (c.where + (f" (cited by {', '.join(c.claims[:3])}{' …' if len(c.claims) > 3 else ''})" if c.claims and cls != "bytes" else "")).strip()
             table.append(f"| `{_md(c.file, 80)}` | {_md(where)} | {_md(c.what, 40)} | {_md(o)} | {_md(n_)} | {_md(c.detail, 160)} |")
         if len(rows) > MD_ROWS_PER_CLASS:
             table.append(f"| … | {len(rows) - MD_ROWS_PER_CLASS} more: run `subdivcert diff` locally | | | | |")

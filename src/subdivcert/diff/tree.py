@@ -77,20 +77,27 @@ class _Float(str):
     """A JSON float kept as its text: compared as text, never as a binary float."""
 
 
-def check_manifest(root: Path, label: str) -> dict | None:
+def read_manifest(root: Path, label: str) -> dict | None:
+    """The tree's ``MANIFEST.json`` (optional), as a dict; corrupt -> :class:`DiffInputError`."""
     p = root / MANIFEST
     if not p.exists():
         return None
     m = load_json(read_bytes(p, f"{label}/{MANIFEST}"), f"{label}/{MANIFEST}")
-    if not isinstance(m, dict) or m.get("format") not in MANIFEST_FORMATS:
-        fmt = m.get("format") if isinstance(m, dict) else None
-        raise DiffInputError(f"{label}/{MANIFEST}: unknown manifest format {fmt!r} (this diff reads {', '.join(MANIFEST_FORMATS)})")
+    if not isinstance(m, dict):
+        raise DiffInputError(f"{label}/{MANIFEST}: corrupt manifest (not a JSON object)")
     return m
 
 
 def diff_trees(old: Path, new: Path) -> tuple[list[Change], int]:
     """All changes (sorted) and the number of files compared."""
-    mo, mn = check_manifest(old, str(old)), check_manifest(new, str(new))
+    mo, mn = read_manifest(old, str(old)), read_manifest(new, str(new))
+    if mo is not None and mn is not None and mo.get("format") != mn.get("format"):
+        raise DiffInputError(f"{MANIFEST}: two different schema versions ({mo.get('format')} in {old}, "
+                             f"{mn.get('format')} in {new}); compare trees of one format")
+    for m, label in ((mo, old), (mn, new)):
+        if m is not None and m.get("format") not in MANIFEST_FORMATS:
+            raise DiffInputError(f"{label}/{MANIFEST}: unknown manifest format {m.get('format')!r} "
+                                 f"(this diff reads {', '.join(MANIFEST_FORMATS)})")
     fo, fn = files_of(old), files_of(new)
     out: list[Change] = []
     cited = _cited(fo, fn)
