@@ -166,15 +166,19 @@ def summary(c: dict) -> str:
     """A one-line statement of what the certificate claims (its kind label and values)."""
     k = kind_label(c)
     g, ell = c.get("gamma"), c.get("ell")
+
+    def num(key):
+        return rat(parse.rational(c[key], key)) if c.get(key) is not None else "?"
+
     if k == "smoothness":
-        val = f"= {c['norm']}" if c.get("norm") else f"<= {c.get('bound')}"
+        val = f"= {num('norm')}" if c.get("norm") else f"<= {num('bound')}"
         return f"smoothness: C^{g} by N_{ell}(b_{g}) {val} < 1"
     if k == "norm":
-        return f"norm: N_{ell}(b_{g}) = {c.get('norm')}"
+        return f"norm: N_{ell}(b_{g}) = {num('norm')}"
     if k.startswith("point"):
-        return f"{k}: t = {c.get('t')}, N_{ell}(b_{g}) = {c.get('norm')}"
+        return f"{k}: t = {num('t')}, N_{ell}(b_{g}) = {num('norm')}"
     if k == "empty":
-        return f"empty: no t in {c.get('window')} (C^{g}, l = {ell})"
+        return f"empty: no t in {_win(c.get('window'))} (C^{g}, l = {ell})"
     comps = c.get("components") or []
     ends = []
     for i, comp in enumerate(comps):

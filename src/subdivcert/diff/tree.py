@@ -28,7 +28,7 @@ from pathlib import Path
 from ..checker import parse
 from ..checker.result import CertificateFormatError
 from .algebraic import AlgebraicNumber, NotIsolated, difference, same_number
-from .certs import compare_certificates, is_certificate, number_text
+from .certs import compare_certificates, is_certificate, number_text, summary
 from .change import Change, DiffInputError, enclosure, signed_rational, sort_key
 from .tables import compare_tables, ledger_certificates
 
@@ -137,8 +137,6 @@ def _presence(cls: str, rel: str, p: Path, label: str) -> Change:
     if rel.endswith(".json"):
         obj = load_json(read_bytes(p, f"{label}/{rel}"), f"{label}/{rel}")
         if is_certificate(obj):
-            from .certs import summary
-
             what = "certificate"
             try:
                 text = summary(obj)
