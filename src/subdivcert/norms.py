@@ -136,10 +136,15 @@ def iterated_float(bf: np.ndarray, ell: int) -> np.ndarray:
     """Float coefficients of ``b^[l]`` (lowest exponent first) by
     ``c_l(z) = b(z) c_{l-1}(z^2)``.  An estimate on its own; see :func:`norm_enclosure`."""
     c = np.ones(1)
+    m = len(bf)
+    ev, od = bf[0::2], bf[1::2]
     for _ in range(ell):
-        up = np.zeros(2 * len(c) - 1)
-        up[::2] = c
-        c = np.convolve(up, bf)
+        # conv(upsample_2(c), b) interleaves conv(c, b_even) and conv(c, b_odd): same sums, half the work
+        out = np.zeros(2 * len(c) + m - 2)
+        out[0::2] = np.convolve(c, ev)
+        if m > 1:
+            out[1::2] = np.convolve(c, od)
+        c = out
     return c
 
 

@@ -26,9 +26,11 @@ conversion of a Python/FLINT integer to float is correctly rounded).  Each
 BLAS and by the summation over the x-degree splits: any order is covered by
 ``gamma_(N+1) sum |G^ F^|`` (one extra ``u`` for a product that is rounded
 before it is added, FMA or not).  The input errors add ``6.1u sum |G^ F^|``.
-``sum |G^ F^|`` itself is computed in float (non-negative terms) as ``A^`` with
-``sum |G^ F^| <= A^ / (1 - gamma_(N+1))``.  So ``E = c A^ + slack`` with
-``c = (gamma_(N+1) + 6.1u) / (1 - gamma_(N+1))`` rounded up, and ``slack`` an
+``sum |G^ F^|`` itself is bounded by a float computation ``A^`` of non-negative terms
+(for a store, with ``|F^|`` replaced by its maximum over the ``2^l0`` residues of a row, which
+only enlarges it), so ``sum |G^ F^| <= A^ / (1 - gamma_(N+1))^2`` (one factor for the matrix
+product, one for the sum over the x-degree splits).  So ``E = c A^ + slack`` with
+``c = (gamma_(N+1) + 6.1u) / (1 - gamma_(N+1))^2`` rounded up, and ``slack`` an
 absolute term for underflow (an underflowing conversion or product is off by
 less than ``2^-1074`` times the other factor's magnitude).  Overflow is checked (every float finite).
 Only a speed-up, not part of any proof: the choice of ``l0``.
@@ -130,25 +132,30 @@ def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre:
     nG = G.shape[0]
     nQ = qF + nG - 1
     kF, kG = F.shape[1], G.shape[1]
-    # A: (qF, K * kF), A[s, a*K + r] = F[K s + r, a]
+    # A: (qF, kF * K), A[s, a*K + r] = F[K s + r, a]
     Fpad = np.zeros((qF * K, kF))
     Fpad[:nF] = F
     A = Fpad.reshape(qF, K, kF).transpose(0, 2, 1).reshape(qF, kF * K)
-    Aabs = np.abs(A)
-    out = np.zeros((nQ, K, deg + 1))
-    outA = np.zeros((nQ, K, deg + 1))
+    univariate = deg == 0
+    # the error weights: exact |T| |A| for a point; for a store, |A| is replaced by its row maxima
+    # over the K residues (an upper bound, so the bound stays rigorous; it saves half the work)
+    Aabs = np.abs(A) if univariate else np.abs(A).reshape(qF, kF, K).max(axis=2)
+    out = np.zeros((deg + 1, nQ, K))
+    outA = np.zeros((nQ, K)) if univariate else np.zeros((nQ, deg + 1))
     for b in range(kG):
         T = np.zeros((nQ, qF))
         g = G[:, b]
-        for s in range(qF):
-            T[s:s + nG, s] = g
+        for s_ in range(qF):
+            T[s_:s_ + nG, s_] = g
         P = (T @ A).reshape(nQ, kF, K)
-        PA = (np.abs(T) @ Aabs).reshape(nQ, kF, K)
         for a_ in range(kF):
-            out[:, :, a_ + b] += P[:, a_, :]
-            outA[:, :, a_ + b] += PA[:, a_, :]
-    Dm = out.reshape(nQ * K, deg + 1)[:nz]
-    Am = outA.reshape(nQ * K, deg + 1)[:nz]
+            out[a_ + b] += P[:, a_, :]
+        if univariate:
+            outA += np.abs(T) @ Aabs
+        else:
+            outA[:, b:b + kF] += np.abs(T) @ Aabs
+    Dm = out.transpose(1, 2, 0).reshape(nQ * K, deg + 1)[:nz]
+    Am = outA.reshape(nQ * K, 1)[:nz] if univariate else np.repeat(outA, K, axis=0)[:nz]
     if not (np.all(np.isfinite(Dm)) and np.all(np.isfinite(Am))):
         raise OverflowError("float overflow in the split product")
     N = qF * kG
@@ -157,7 +164,7 @@ def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre:
     cf = float(c) * (1 + 2.0 ** -50)
     # underflow: a conversion or product below 2^-1022 is off by < 2^-1074 (times the other factor)
     slack = float(N) * 2.0 ** -1070 * (1.0 + Fmax + Gmax + Fmax * Gmax)
-    E = Am * cf * (1 + 2.0 ** -50) + slack
+    E = Am * (cf / (1 - float(gN)) * (1 + 2.0 ** -48)) + slack
     return Dm, E
 
 

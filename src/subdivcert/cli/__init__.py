@@ -1,7 +1,8 @@
 """The ``subdivcert`` command line (also ``python -m subdivcert``).
 
 Commands: ``list``, ``analyze``, ``norm``, ``range``, ``holder``,
-``reproduce``, ``check``.  Every command has ``--help`` with an example.
+``reproduce``, ``check``, ``diff`` (parsed and run by :mod:`subdivcert.diff`).  Every command
+has ``--help`` with an example.
 Each lives in its own module ``cli/cmd_<name>.py`` exposing ``add_parser(sub)``
 and ``run(args)``; ``cli/common.py`` holds the shared parsing, errors and
 output helpers, ``cli/executors.py`` the ``--jobs`` / ``--dask`` pools.  This
@@ -30,7 +31,7 @@ import os
 import signal
 import sys
 
-from . import cmd_analyze, cmd_check, cmd_holder, cmd_list, cmd_norm, cmd_range, cmd_reproduce
+from . import cmd_analyze, cmd_check, cmd_diff, cmd_holder, cmd_list, cmd_norm, cmd_range, cmd_reproduce
 from .cmd_analyze import SCHEMA_ANALYZE
 from .cmd_holder import SCHEMA_HOLDER
 from .cmd_list import SCHEMA_LIST
@@ -45,10 +46,10 @@ __all__ = ["main", "build_parser", "COMMANDS", "UsageError", "Terminated", "pars
 
 # in the order of `subdivcert --help`
 _MODULES = {"list": cmd_list, "analyze": cmd_analyze, "norm": cmd_norm, "range": cmd_range,
-            "holder": cmd_holder, "reproduce": cmd_reproduce, "check": cmd_check}
+            "holder": cmd_holder, "reproduce": cmd_reproduce, "check": cmd_check, "diff": cmd_diff}
 
-# command -> run(args); `check` is dispatched apart (it also takes the options it passes on)
-COMMANDS = {name: mod.run for name, mod in _MODULES.items() if name != "check"}
+# command -> run(args); `check` and `diff` are dispatched apart (they take options they pass on)
+COMMANDS = {name: mod.run for name, mod in _MODULES.items() if name not in ("check", "diff")}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -86,6 +87,7 @@ def main(argv=None) -> int:
     from ..schemes import SchemeError
 
     argv = list(sys.argv[1:] if argv is None else argv)
+    raw_argv = list(argv)
     # a negative number or a mask like "-1/16,0,9/16,..." is a value, not an option:
     # a leading space keeps argparse from reading it as one (parsers strip it again)
     argv = [" " + a if NEGATIVE_VALUE_RE.match(a) else a for a in argv]
@@ -99,6 +101,9 @@ def main(argv=None) -> int:
         prev = None
     cmd = "subdivcert"
     try:
+        if raw_argv[:1] == ["diff"]:  # subdivcert.diff parses its own arguments
+            cmd = "subdivcert diff"
+            return cmd_diff.run_raw(raw_argv[1:])
         parser = build_parser()
         if argv[:1] == ["check"]:
             args, extra = parser.parse_known_args(argv)

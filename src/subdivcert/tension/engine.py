@@ -46,6 +46,7 @@ from .store import build_store
 from .window import default_window
 
 HOTMAX = 24  # classes handled one at a time in a cover entry (more: split the entry)
+WARMMAX = 512  # a child entry re-centres only its parent's hot classes, unless there are more than this
 MAX_EVALS = 600
 
 
@@ -197,7 +198,7 @@ class Engine:
         W = abs(b - a)
         side = 0
         for _ in range(48):
-            if abs(b - a) <= W / 2 ** 40 or abs(b - a) <= E.tol(b) / 4:
+            if abs(b - a) <= W / 2 ** 24 or abs(b - a) <= E.tol(b) / 4:
                 break
             # Illinois step, clamped to the middle 80% of the bracket, rounded to a short dyadic
             x = a + (b - a) * Fraction(min(0.9, max(0.1, fa / (fa - fb))))
@@ -327,33 +328,46 @@ class Engine:
 
     # ------------------------------------------------------------------ the cover
     def _cover(self, store, a: Fraction, b: Fraction) -> Optional[list]:
+        """Bisection from the whole ``[a, b]`` down; a child inherits its parent's per-class
+        bounds (valid on the child: monotonicity of the Taylor bound) and re-evaluates only
+        the classes that were not below 1 there."""
         if not a < b:
             return None
-        todo = [(a, b)]
+        todo = [(a, b, None)]
         done = []
         while todo:
-            x, y = todo.pop()
-            ent = self._entry(store, x, y)
+            x, y, inherited = todo.pop()
+            ent, up = self._entry(store, x, y, inherited)
             if ent is not None:
                 done.append(ent)
                 continue
             if y - x <= E.tol(max(abs(x), abs(y))):
                 return None
             mm = _dyadic_mid(x, y)
-            todo.append((mm, y))
-            todo.append((x, mm))
+            todo.append((mm, y, up))
+            todo.append((x, mm, up))
         done.sort(key=lambda e: e[0])
         return done
 
-    def _entry(self, store, x: Fraction, y: Fraction):
-        """``(x, y, bound, hot)`` if ``N_l <= bound < 1`` on ``[x, y]`` is proved, else None."""
+    def _entry(self, store, x: Fraction, y: Fraction, inherited=None):
+        """``((x, y, bound, hot) or None, per-class float bounds)``: ``N_l <= bound < 1`` on
+        ``[x, y]`` proved, or None; the bounds are passed on to the children."""
         self._tick("store_bounds")
-        up, _ = store.bounds(x, y)
-        hot = [j for j in range(self.prob.M) if not up[j] < 1]
+        if inherited is None:
+            up, _ = store.bounds(x, y)
+        else:
+            up = inherited.copy()
+            warm = [int(j) for j in np.nonzero(up >= 1)[0]]
+            if len(warm) > WARMMAX:
+                up, _ = store.bounds(x, y)
+            else:
+                for j, v in store.upper_classes(warm, x, y).items():
+                    up[j] = min(up[j], v)
+        hot = [int(j) for j in np.nonzero(up >= 1)[0]]
         if len(hot) > HOTMAX:
-            return None
-        cold = [float(up[j]) for j in range(self.prob.M) if up[j] < 1]
-        cold_max = Fraction(max(cold)) if cold else Fraction(0)
+            return None, up
+        cold = up[up < 1]
+        cold_max = Fraction(float(cold.max())) if len(cold) else Fraction(0)
         hb = []
         for j in hot:
             cp = self.prob.classes(j)
@@ -363,13 +377,13 @@ class Engine:
                 continue
             sb = E.signed_bound(cp, x, y)
             if sb is None:
-                return None
+                return None, up
             hb.append(sb)
         target = cold_max + (1 - cold_max) / 2  # slack for the checker's own (coarser) filter
         bound = E.short_bound(max(hb + [target]))
         if not bound < 1:
-            return None
-        return (x, y, bound, tuple(hot))
+            return None, up
+        return (x, y, bound, tuple(hot)), up
 
     # ------------------------------------------------------------------ the result
     def result(self, frec, gamma, ell) -> RangeResult:

@@ -98,6 +98,76 @@ class TaylorStore:
         return up, lw
 
 
+    # ------------------------------------------------------------ a cheaper filter
+    def _centre(self, lo: Fraction, hi: Fraction):
+        mid = (lo + hi) / 2
+        x0 = float((mid - self.m0) / self.sigma)
+        if abs(x0) < 1e-18:
+            x0 = 0.0
+        centre = self.m0 + self.sigma * Fraction(x0)
+        rad = max(abs(hi - centre), abs(lo - centre)) / self.sigma
+        return x0, float(rad) * (1 + 2.0 ** -50)
+
+    def upper_fast(self, lo: Fraction, hi: Fraction) -> np.ndarray:
+        """Per-class rigorous upper bounds over ``[lo, hi]`` without re-centring (cheaper, coarser).
+
+        For ``x = x0 + s``, ``|s| <= rho`` (``x0`` the representable centre, exact):
+        ``|c_n(x)| <= |c_n(x0)| + sum_i |D_i| ((|x0| + rho)^i - |x0|^i)`` (binomial expansion,
+        triangle inequality).  ``c_n(x0)`` is the float sum ``D^ p`` (``p_i = x0^i``) with error
+        ``<= E0 q + gamma_(l+2) |D^| q`` (``q_i = |x0|^i``); the tail uses ``|D^| + E0 >= |D|``.
+        Powers and weights are computed in float and enlarged by ``1 + 2^-40`` (they are short
+        products of non-negative numbers, relative error below ``16 u``)."""
+        x0, rho = self._centre(lo, hi)
+        l = self.prob.ell
+        ax = abs(x0)
+        p = np.array([x0 ** i for i in range(l + 1)])
+        q = np.abs(p) * (1 + 2.0 ** -40)
+        w = np.array([max(0.0, (ax + rho) ** i * (1 + 2.0 ** -40) - ax ** i * (1 - 2.0 ** -40)) if i else 0.0
+                      for i in range(l + 1)])
+        if not hasattr(self, "_absD"):
+            self._absD = np.abs(self.D)
+        gl = float(norms._gamma(l + 2)) * (1 + 2.0 ** -40)
+        val = np.abs(self.D @ p)
+        rest = self._absD @ (gl * q + w) + self.E0 @ (q + w)
+        upn = (val + rest) * (1 + 2.0 ** -45)
+        return self._class_sum(upn) * (1 + 2.0 ** -40) / (1 - self.gK) + self.slack + self.slack_rel
+
+    def rows_of(self, j: int) -> np.ndarray:
+        """Row indices (positions from the lowest exponent) of class j."""
+        r0 = (j - self.prob.e) % self.ncls
+        return np.arange(r0, self.D.shape[0], self.ncls)
+
+    def upper_classes(self, classes, lo: Fraction, hi: Fraction) -> dict:
+        """The re-centred bound of :meth:`bounds` for the given classes only (their rows)."""
+        if not classes:
+            return {}
+        rows = [self.rows_of(j) for j in classes]
+        idx = np.concatenate(rows)
+        d_, T, rho = self._recentre_rows(idx, lo, hi)
+        l = self.prob.ell
+        rv = np.array([max(rho ** k, 1e-250) if rho > 0 else (1.0 if k == 0 else 0.0) for k in range(l + 1)]) * (1 + 2.0 ** -45)
+        aT = np.abs(T)
+        err = (self.B[idx] @ (aT @ rv * (1 + 2.0 ** -45))) * ((1 + self.g) * (1 + 2.0 ** -45))
+        upn = np.abs(d_) @ rv + err
+        K = max(len(r) for r in rows)
+        gK = float(norms._gamma(K + 1))
+        out, pos = {}, 0
+        for j, r in zip(classes, rows):
+            out[j] = float(upn[pos:pos + len(r)].sum()) * (1 + 2.0 ** -40) / (1 - gK) + self.slack + self.slack_rel
+            pos += len(r)
+        return out
+
+    def _recentre_rows(self, idx, lo, hi):
+        x0, rho = self._centre(lo, hi)
+        l = self.prob.ell
+        T = np.zeros((l + 1, l + 1))
+        for i in range(l + 1):
+            for k in range(i + 1):
+                T[i, k] = math.comb(i, k) * x0 ** (i - k)
+        T[np.abs(T) < 1e-250] = 0.0
+        return self.D[idx] @ T, T, rho
+
+
 def float_store(prob: Problem, m0: Fraction, sigma: Fraction) -> TaylorStore:
     """The float64 recursion ``c_l[k] = b(m0) c_{l-1}[k](z^2) + sigma b1 c_{l-1}[k-1](z^2)``; the
     non-negative envelope chain ``A`` (same recursion with |.|) bounds the rounding error:
