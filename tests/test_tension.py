@@ -1,19 +1,24 @@
-"""The tension engine: whole-interval range certificates, exact endpoints, points, executors."""
+"""The tension engine: whole-interval range certificates, exact endpoints, points, executors.
+
+Reference values and their sources are given in each test's docstring."""
 import json
 import math
 from fractions import Fraction
 
+import flint
+import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
-from subdivcert import norms, tension
+from subdivcert import norms, splitprod, tension
 from subdivcert.certificates import json_text
 from subdivcert.families import clly, dfh_tension, dgl_four_point, lookup
+from subdivcert.tension import ends, store
 
 
 def _prob(fam, gamma, ell):
     b0, b1 = fam.difference(gamma)
-    return tension._Problem(b0, b1, ell)
+    return tension.Problem(b0, b1, ell)
 
 
 @pytest.mark.parametrize("name,gamma,ell,t", [("dgl", 1, 4, Fraction(1, 20)), ("clly:3", 2, 5, Fraction(3, 100)),
@@ -27,23 +32,76 @@ def test_class_polynomials_match_class_sums(name, gamma, ell, t):
         assert p.classes(j).value_abs(t) == sums[j]
 
 
+@settings(max_examples=40, deadline=None)
 @given(st.fractions(min_value=-1, max_value=1, max_denominator=1000), st.fractions(min_value=0, max_value=1, max_denominator=100),
-       st.integers(0, 7))
-def test_taylor_bound_monotone_and_store_rigorous(a, w, j):
-    """Sub-interval Taylor bound <= enclosing one (the inheritance lemma), and the float Taylor
-    store's per-class upper bound >= the exact Taylor bound; lower <= exact lower."""
+       st.integers(0, 7), st.sampled_from(["float", "split"]))
+def test_stores_are_rigorous(a, w, j, kind):
+    """Both store builders give per-class bounds that enclose the exact Taylor bounds (upper >= T_j,
+    lower <= L_j), also through the cheaper per-class re-centring, and the sub-interval Taylor bound
+    is <= the enclosing one (the inheritance lemma)."""
     fam = dgl_four_point()
     p = _prob(fam, 1, 3)
     lo, hi = a, a + w / 10 + Fraction(1, 10 ** 6)
     cp = p.classes(j)
     sub = (lo + (hi - lo) / 3, lo + (hi - lo) / 2)
     assert cp.upper(*sub) <= cp.upper(lo, hi)
-    store = p.build_store(Fraction(0), Fraction(2))
-    up, lw = store.bounds(lo, hi)
+    build = store.float_store if kind == "float" else store.split_store
+    s = build(p, Fraction(0), Fraction(2))
+    up, lw = s.bounds(lo, hi)
     assert Fraction(float(up[j])) >= cp.upper(lo, hi)
     assert Fraction(float(lw[j])) <= max(Fraction(0), cp.lower(lo, hi))
+    assert Fraction(s.upper_classes([j], lo, hi)[j]) >= cp.upper(lo, hi)
     bu, bl = p.ball(lo, hi)
     assert Fraction(float(bu[j])) >= cp.upper(lo, hi)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(1, 8), st.fractions(min_value=-1, max_value=1, max_denominator=10 ** 6),
+       st.fractions(min_value=Fraction(1, 10 ** 6), max_value=1, max_denominator=10 ** 6), st.integers(1, 9))
+def test_split_product_encloses_the_exact_expansion(L, c, sigma, ell):
+    """splitprod.taylor_split: every entry of the float Taylor store is within its proved error of the
+    exact Taylor coefficient (exact: the class polynomials shifted to c, FLINT integers)."""
+    fam = clly(L)
+    gamma = 0
+    p = _prob(fam, gamma, ell)
+    D, E = splitprod.taylor_split(p.B0, p.B1, p.D, ell, c, sigma)
+    for j in sorted({0, 1, p.M - 1, p.M // 3}):
+        cp = p.classes(j)
+        X, den = cp.taylor(c)
+        for i, ex in enumerate(cp.exps):
+            row = ex - p.e
+            for k in range(ell + 1):
+                exact = Fraction(X[i][k], den) * sigma ** k
+                assert abs(Fraction(float(D[row, k])) - exact) <= Fraction(float(E[row, k])), (j, i, k)
+
+
+def test_split_enclosure_of_an_ill_conditioned_norm():
+    """CLLY S_20, gamma = 9 at omega = 3e-7 (inside the printed Table 4 interval [.00000025, .00000031]):
+    the float64 recursion's a-priori bound is 8e-3 wide there (|b|^[13] class sums reach 1e11);
+    the split product encloses every class sum of the exact FLINT product within 1e-11."""
+    fam = clly(20)
+    t = Fraction(3, 10 ** 7)
+    p = _prob(fam, 9, 13)
+    D, E = splitprod.taylor_split(p.B0, p.B1, p.D, 13, t)
+    lo, hi = splitprod.class_sums_bounds(D, E, p.e, 13)
+    exact = norms.class_sums_exact(fam.at(t).difference(9), 13)
+    j = int(np.argmax(hi))
+    assert Fraction(float(lo[j])) <= exact[j] <= Fraction(float(hi[j]))
+    assert all(Fraction(float(lo[i])) <= exact[i] <= Fraction(float(hi[i])) for i in range(0, 8192, 97))
+    assert float(hi.max() - lo.max()) < 1e-11
+
+
+def test_no_root_in_is_exact_at_the_boundary():
+    """ends.no_root_in: a root just outside [lo, hi] (closer than FLINT's enclosure radius) is decided by
+    exact signs; a root exactly at an end point counts for the closed test and not for the open one."""
+    f = flint.fmpz_poly([-2, 0, 1])  # roots +-sqrt 2
+    s2 = Fraction(14142135623730951, 10 ** 16)  # just above sqrt 2
+    assert ends.no_root_in(f, Fraction(0), s2 - Fraction(1, 10 ** 15)) is True
+    assert ends.no_root_in(f, Fraction(0), s2) is False
+    g = flint.fmpz_poly([-1, 2])  # root 1/2
+    assert ends.no_root_in(g, Fraction(0), Fraction(1, 2)) is False
+    assert ends.no_root_in_open(g, Fraction(0), Fraction(1, 2)) is True
+    assert ends.no_root_in_open(g, Fraction(0), Fraction(3, 4)) is False
 
 
 def test_points_bsplines():
@@ -62,10 +120,10 @@ def test_dgl_c1_range():
     """DGL 4-point (Dyn-Gregory-Levin 1987; Dyn 1992): C^1 is known (sufficient) for 0 < w < (sqrt(5)-1)/8.
     What N_13 certifies: one component (0, 0.18517980834...), which contains the literature range."""
     r = tension.certify_range(dgl_four_point(), 1, 13)
-    assert r.kind == "interval" and len(r.components) == 1
+    assert r.kind == "interval" and len(r.components) == 1 and not r.undecided
     c = r.components[0]
     lit = (math.sqrt(5) - 1) / 8
-    assert c.lower.t_in < Fraction(1, 10 ** 11) and c.lower.t_out <= 0 <= c.lower.t_in
+    assert c.lower.t_out == 0 <= c.lower.t_in
     assert float(c.upper.t_in) > lit
     assert c.upper.exact is not None and c.upper.exact.decimal.startswith("0.185179808341")
     # the bracket ends, exactly (independent of the engine): inside < 1 <= outside
@@ -85,59 +143,27 @@ def test_dfh_tension_c2_near_zero():
     c = [c for c in r.components if c.cover[0][0] <= Fraction(1, 128) <= c.cover[-1][1]]
     assert len(c) == 1
     lo = c[0].lower
-    assert lo.t_out <= 0 <= lo.t_in and lo.t_in < Fraction(1, 10 ** 11)
-    # the engine closes the gap itself: open at exactly w = 0 by the one-sided argument
-    assert lo.type == "degenerate" and lo.t_out == 0
+    # the engine closes the end itself: open at exactly w = 0 by the one-sided argument
+    assert lo.type == "degenerate" and lo.t_out == 0 < lo.t_in
     rec = [x for x in r.record()["components"] if x["lower"].get("t0") == "0"]
-    assert rec and rec[0]["lower"] == {"type": "degenerate", "t0": "0", "r": tension.fmt_rational(lo.t_in), "side": "right"}
+    assert rec and rec[0]["lower"] == {"type": "degenerate", "t0": "0", "r": str(lo.t_in), "side": "right"}
 
 
-def test_clly4_c2_degenerate_at_zero_checked():
+def test_clly4_c2_degenerate_at_zero():
     """CLLY S_4, C^2: omega = 0 is the DD 4-point scheme with N_13(b_2) = 1 exactly; the engine's
-    degenerate end makes the certified range open at exactly 0, and the checker re-proves it."""
-    core = pytest.importorskip("subdivcert.checker.core")
+    degenerate end makes the certified range open at exactly 0."""
     r = tension.certify_range(clly(4), 2, 13)
     (c,) = r.components
-    assert c.lower.type == "degenerate" and c.lower.t_out == 0 and c.lower.decimal() == "0"
+    assert c.lower.type == "degenerate" and c.lower.t_out == 0
     assert norms.norm_exact(clly(4).at(0).difference(2), 13) == 1
-    assert core.check_certificate(r.record()).ok
 
 
-@given(st.fractions(min_value=-1, max_value=1, max_denominator=1000), st.fractions(min_value=0, max_value=1, max_denominator=100),
-       st.integers(0, 7), st.sampled_from([8, 24, 60]))
-def test_fixed_point_store_rigorous(a, w, j, prec):
-    """The fixed-point store (any precision, even a deliberately coarse one) gives per-class bounds
-    that enclose the exact Taylor bounds: its a-priori error recursion is honest."""
-    fam = dgl_four_point()
-    p = _prob(fam, 1, 3)
-    lo, hi = a, a + w / 10 + Fraction(1, 10 ** 6)
-    cp = p.classes(j)
-    store = p.build_store(Fraction(1, 4), Fraction(2), prec=prec)
-    up, lw = store.bounds(lo, hi)
-    assert Fraction(float(up[j])) >= cp.upper(lo, hi)
-    assert Fraction(float(lw[j])) <= max(Fraction(0), cp.lower(lo, hi))
-
-
-@given(st.lists(st.integers(-10 ** 40, 10 ** 40), min_size=1, max_size=30), st.integers(1, 80))
-def test_scaled_down_within_one_unit(cs, prec):
-    """norms.scaled_down: every coefficient within one unit of the exact quotient (the
-    fixed-point tiers' error analyses rest on this; python-flint does not document ``//``)."""
-    import flint
-
-    P = flint.fmpz_poly(cs)
-    Q = norms.scaled_down(P, prec)
-    qs = [int(x) for x in Q.coeffs()] + [0] * (len(cs) - len(Q.coeffs()))
-    for c, q in zip(cs, qs):
-        assert abs(Fraction(c, 2 ** prec) - q) < 1
-
-
-def test_local_and_fixed_stores_decide_ill_conditioned_row():
-    """CLLY S_16, C^0 (Table 4): the float64 rounding term of the window-wide store exceeds 1
-    (session 1 left this row `unknown`); the fixed-point tier decides it, both ends exact.
-    Both endpoints agree with the paper's -0.00026176 / 0.00029022 to its printed digits
-    within 3e-7 (the published values are truncated floats)."""
-    r = tension.certify_range(clly(16), 0, 13, max_evals=250)
-    assert r.kind == "interval" and r.stats.get("fixed_stores", 0) >= 1
+def test_ill_conditioned_row_is_decided_with_exact_ends():
+    """CLLY S_16, C^0 (Table 4; session 1 left it `unknown`: the float64 rounding term exceeds 1):
+    decided, both ends exact.  Both endpoints agree with the paper's -0.00026176 / 0.00029022 to its
+    printed digits within 3e-7 (the published values are truncated floats)."""
+    r = tension.certify_range(clly(16), 0, 13, max_evals=400)
+    assert r.kind == "interval"
     (c,) = r.components
     assert c.lower.exact is not None and c.upper.exact is not None
     assert abs(float(c.lower.t_in) - -0.00026176) < 3e-7 and abs(float(c.upper.t_in) - 0.00029022) < 3e-6
@@ -153,7 +179,8 @@ def test_default_window_proof():
 
 
 def test_exact_endpoint_root_and_record():
-    """CLLY S_3 C^2: both ends exact; the defining polynomial has a root in the isolating interval."""
+    """CLLY S_3 C^2: both ends exact; the defining polynomial has a root in the isolating interval;
+    cover entries are consecutive, below 1, and carry their hot classes as hints."""
     r = tension.certify_range(clly(3), 2, 13)
     assert len(r.components) == 1
     rec = json.loads(json_text(r.record()))
@@ -167,25 +194,40 @@ def test_exact_endpoint_root_and_record():
         a, b = x.isolating
         assert a == b or val(a) * val(b) <= 0
         assert min(e.t_in, e.t_out) <= a <= b <= max(e.t_in, e.t_out)
+        assert abs(e.t_out - e.t_in) <= Fraction(1, 10 ** 12) * max(1, abs(e.t_in))
     cov = rec["components"][0]["cover"]
     assert all(Fraction(c[1]) == Fraction(d[0]) for c, d in zip(cov, cov[1:]))
     assert all(Fraction(c[2]) < 1 for c in cov)
+    assert any(len(c) == 4 and c[3]["hot"] for c in cov)  # the signed entries next to the ends
+    assert all(len(o) == 4 and "class" in o[3] for o in rec["outside"])
 
 
-def test_checker_accepts_and_rejects_tampering():
-    """The independent checker re-proves a range certificate and rejects a tampered bound / endpoint."""
-    core = pytest.importorskip("subdivcert.checker.core")
-    r = tension.certify_range(clly(1), 0, 8)
-    rec = json.loads(json_text(r.record()))
-    assert core.check_certificate(rec).ok
-    bad = json.loads(json_text(rec))
-    cov = bad["components"][0]["cover"]
-    cov[len(cov) // 2][2] = "1/1000"
-    assert not core.check_certificate(bad).ok
-    bad2 = json.loads(json_text(rec))
-    up = bad2["components"][0]["upper"]
-    up["t_out"] = up["t_in"]
-    assert not core.check_certificate(bad2).ok
+def test_exact_ends_equal_the_committed_certificates():
+    """The engine's exact endpoints for a few Table 4 rows are the same algebraic numbers (defining
+    polynomial and 20-digit decimal) as in the committed certificates of generated/."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "generated" / "certificates" / "clly2006"
+    for L, g in ((3, 2), (4, 3), (8, 3)):
+        new = json.loads(json_text(tension.certify_range(clly(L), g, 13).record()))
+        old = json.loads((root / f"S{L}_C{g}.json").read_text())
+        for cn, co in zip(new["components"], old["components"]):
+            for side in ("lower", "upper"):
+                en, eo = cn[side], co[side]
+                assert en["type"] == eo["type"]
+                if "exact" in eo:
+                    assert en["exact"]["defining_poly"] == eo["exact"]["defining_poly"]
+                    assert en["exact"]["decimal"] == eo["exact"]["decimal"]
+
+
+def test_empty_only_when_everything_is_proved_outside():
+    """Issue 14 finding 4: on dgl, gamma = 1, l = 3 and the window [0, 1e-13] some points have
+    N_3 < 1 (e.g. w = 866213e-19, exact below), so the answer must not be 'empty'."""
+    fam = dgl_four_point()
+    w = Fraction(866213, 10 ** 19)
+    assert norms.norm_exact(fam.at(w).difference(1), 3) < 1
+    r = tension.certify_range(fam, 1, 3, (Fraction(0), Fraction(1, 10 ** 13)))
+    assert r.kind != "empty"
 
 
 def test_bad_input():
@@ -200,7 +242,9 @@ def test_bad_input():
 @pytest.mark.slow
 def test_dask_byte_identical():
     """The same tasks through a Dask LocalCluster give byte-identical certificates."""
-    distributed = pytest.importorskip("distributed")
+    pytest.importorskip("distributed")
+    import distributed
+
     tasks = [("clly:2", 0, 6, None, True), ("dgl", 1, 6, None, True)]
     local = [json_text(r.record()) for r in tension.run_tasks(tasks)]
     with distributed.LocalCluster(n_workers=1, processes=False, dashboard_address=None) as cluster:

@@ -114,10 +114,38 @@ def class_sums_exact(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LI
 
 
 def norm_exact(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Fraction:
-    """``N_l(b)`` exactly.  Anchor: DFH eq. (1), ``N_1(b_2) = 9/8``, ``N_2(b_2) = 117/128``."""
+    """``N_l(b)`` exactly.  Anchor: DFH eq. (1), ``N_1(b_2) = 9/8``, ``N_2(b_2) = 117/128``.
+
+    Two exact methods (the choice is a speed choice only): the full FLINT integer product of
+    ``b^[l]`` for small problems, and for large ones (l >= 9) :func:`norm_exact_by_classes`."""
+    if ell >= 9 and len(b.coeffs()) >= 8:
+        return norm_exact_by_classes(b, ell)
     _check_memory(b, ell, True, memory_limit)
     Dl, C, e = iterated_integer_coeffs(b, ell)
     return Fraction(max(_class_sums_int(C, e, ell)), Dl)
+
+
+def norm_exact_by_classes(b: Laurent, ell: int) -> Fraction:
+    """``N_l(b)`` exactly from a certified enclosure of every class sum and the exact sums of
+    the few classes that can be the maximum.
+
+    Proof: the split product (:mod:`subdivcert.splitprod`) gives ``lo_j <= S_j <= hi_j`` for
+    every class; a class with ``hi_j < max_i lo_i`` is below the maximum, so
+    ``N_l = max_{j in C} S_j`` with ``C = {j : hi_j >= max_i lo_i}``, and each ``S_j`` is computed
+    exactly (integer transition-matrix recursion of one class, :mod:`subdivcert.tension.problem`).
+    """
+    from . import splitprod
+    from .tension.problem import Problem
+
+    prob = Problem(b, Laurent.zero(), ell)
+    D, E = splitprod.taylor_split(prob.B0, prob.B1, prob.D, ell, Fraction(0))
+    lo, hi = splitprod.class_sums_bounds(D, E, prob.e, ell)
+    floor_ = float(lo.max())
+    cands = [int(j) for j in np.nonzero(hi >= floor_)[0]]
+    if len(cands) > 64:  # a flat maximum: the full product is cheaper than many classes
+        Dl, C, e = iterated_integer_coeffs(b, ell)
+        return Fraction(max(_class_sums_int(C, e, ell)), Dl)
+    return max(prob.classes(j).value_abs(Fraction(0)) for j in cands)
 
 
 def argmax_class_exact(b: Laurent, ell: int) -> tuple[int, Fraction]:

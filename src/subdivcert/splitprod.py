@@ -19,18 +19,18 @@ of degree 1 gives the Taylor coefficients ``D[n, k]`` (coefficient of
 entry, where ``D`` is the exact value.  Argument (Higham, *Accuracy and
 Stability*, §2-§3, round-to-nearest binary64, ``u = 2^-53``): the exact integer
 partial products are converted to floats and scaled by a float reciprocal of
-their denominator: relative error ``<= (1+u)^3 - 1 <= 3.01u`` per entry (the
-conversion of a Python/FLINT integer to float is correctly rounded).  Each
+their denominator: relative error ``<= (1+2u)(1+u)^2 - 1 <= 4.01u`` per entry (the
+conversion of a FLINT integer to float is within ``2u``: FLINT rounds toward zero).  Each
 ``D^[n, k]`` is then a float sum of ``N = q (l - l0 + 1)`` products ``G^ F^``
 (``q`` the inner dimension of the matrix product), evaluated in *some* order by
 BLAS and by the summation over the x-degree splits: any order is covered by
 ``gamma_(N+1) sum |G^ F^|`` (one extra ``u`` for a product that is rounded
-before it is added, FMA or not).  The input errors add ``6.1u sum |G^ F^|``.
+before it is added, FMA or not).  The input errors add ``8.1u sum |G^ F^|``.
 ``sum |G^ F^|`` itself is bounded by a float computation ``A^`` of non-negative terms
 (for a store, with ``|F^|`` replaced by its maximum over the ``2^l0`` residues of a row, which
 only enlarges it), so ``sum |G^ F^| <= A^ / (1 - gamma_(N+1))^2`` (one factor for the matrix
 product, one for the sum over the x-degree splits).  So ``E = c A^ + slack`` with
-``c = (gamma_(N+1) + 6.1u) / (1 - gamma_(N+1))^2`` rounded up, and ``slack`` an
+``c = (gamma_(N+1) + 8.1u) / (1 - gamma_(N+1))^2`` rounded up, and ``slack`` an
 absolute term for underflow (an underflowing conversion or product is off by
 less than ``2^-1074`` times the other factor's magnitude).  Overflow is checked (every float finite).
 Only a speed-up, not part of any proof: the choice of ``l0``.
@@ -74,13 +74,14 @@ def chain(U_int: flint.fmpz_poly, V_int: Optional[flint.fmpz_poly], levels: int)
 def _to_float(polys: Sequence, length: int, log_scale_inv: float, inv: float) -> np.ndarray:
     """``(length, len(polys))`` float array of ``coeff * inv`` (``inv`` ~ 1/scale, relative error u).
 
-    Coefficients are converted exactly-rounded; a coefficient too large for a float
-    raises OverflowError (the callers keep the partial products well below 2^1000)."""
+    ``float(fmpz)`` is not documented to round to nearest (FLINT's ``fmpz_get_d`` rounds toward
+    zero), so the error analysis allows a relative error ``2u`` for it; a coefficient too large
+    for a float raises OverflowError."""
     out = np.zeros((length, len(polys)))
     for k, p in enumerate(polys):
         cs = p.coeffs()
         if cs:
-            out[:len(cs), k] = np.array([int(c) for c in cs], dtype=np.float64)
+            out[:len(cs), k] = np.array([float(c) for c in cs], dtype=np.float64)
     out *= inv
     if not np.all(np.isfinite(out)):
         raise OverflowError("float overflow converting an exact partial product")
@@ -160,7 +161,7 @@ def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre:
         raise OverflowError("float overflow in the split product")
     N = qF * kG
     gN = _gamma(N + 1)
-    c = (gN + Fraction(61, 10) * U) / (1 - gN)
+    c = (gN + Fraction(81, 10) * U) / (1 - gN)
     cf = float(c) * (1 + 2.0 ** -50)
     # underflow: a conversion or product below 2^-1022 is off by < 2^-1074 (times the other factor)
     slack = float(N) * 2.0 ** -1070 * (1.0 + Fmax + Gmax + Fmax * Gmax)

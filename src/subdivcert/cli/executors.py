@@ -4,7 +4,6 @@ client, each with a normal ``close`` and an ``abort`` for interrupts.
 """
 from __future__ import annotations
 
-import signal
 
 from .common import UsageError
 
@@ -34,13 +33,10 @@ def executor(jobs: int, dask: str | None):
         return None, lambda: None, lambda: None
     from concurrent.futures import ProcessPoolExecutor
 
-    ex = ProcessPoolExecutor(jobs, initializer=_worker_init)
+    from ..workers import pool_initializer
+
+    ex = ProcessPoolExecutor(jobs, initializer=pool_initializer)
     return ex, lambda: _shutdown_pool(ex, wait=True), lambda: _shutdown_pool(ex, wait=False)
-
-
-def _worker_init():  # pragma: no cover - runs in the workers
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C and shuts the pool down
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler (inherited by fork)
 
 
 def _quiet_executor_threads() -> None:

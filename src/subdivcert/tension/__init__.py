@@ -26,7 +26,7 @@ from ..laurent import to_fraction
 from .engine import HOTMAX, MAX_EVALS, certify_points, certify_range
 from .executors import DaskExecutor, dask_executor, run_tasks
 from .problem import ClassPolys, Problem, class_polynomials
-from .results import HYPOTHESES, Component, End, ExactEndpoint, PointResult, RangeResult
+from .results import HYPOTHESES, Component, End, ExactEndpoint, PointResult, RangeProgress, RangeResult
 from .window import default_window
 
 
@@ -46,5 +46,5 @@ def family_bound(b0, b1, lo, hi, ell: int):
 
 
 __all__ = ["certify_range", "certify_points", "default_window", "family_bound", "run_tasks", "DaskExecutor", "dask_executor",
-           "RangeResult", "Component", "End", "ExactEndpoint", "PointResult", "HYPOTHESES", "Problem", "ClassPolys",
+           "RangeResult", "RangeProgress", "Component", "End", "ExactEndpoint", "PointResult", "HYPOTHESES", "Problem", "ClassPolys",
            "class_polynomials", "HOTMAX", "MAX_EVALS"]

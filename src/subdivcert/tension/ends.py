@@ -190,6 +190,8 @@ def exact_end(prob: Problem, hot: list[int], signs: dict[int, list[int]], jd: in
     if any(s is None for s in fs):
         return None, f"a coefficient of class {jd} changes sign on the bracket (kink of the norm)"
     Pd = cpd.combination(fs)
+    if Pd.degree() < 1 or not (rat_poly_int(Pd, cpd.den, Fraction(1)) % f).is_zero():
+        return None, f"the root's factor does not divide P_{jd} - 1 with the signs on the bracket"
     classes = [jd]
     for j in hot:
         if j == jd:

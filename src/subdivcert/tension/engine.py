@@ -41,7 +41,7 @@ from ..laurent import to_fraction
 from ..schemes import Family, SchemeError
 from . import ends as E
 from .problem import Problem
-from .results import Component, End, PointResult, RangeResult
+from .results import Component, End, PointResult, RangeProgress, RangeResult
 from .store import build_store
 from .window import default_window
 
@@ -103,12 +103,17 @@ class Engine:
         return E.no_root_in_open(E.rat_poly_int(Q, cp.den, Fraction(1)), lo, hi)
 
     # ------------------------------------------------------------------ the search
-    def run(self) -> None:
+    def run(self, name: str = "", gamma: int = 0) -> None:
         stack = [(self.wlo, self.whi, ())]
+        width = self.whi - self.wlo
         try:
             while stack:
                 lo, hi, hints = stack.pop()
                 self._piece(lo, hi, hints, stack)
+                if self.progress is not None:
+                    done = sum(o[1] - o[0] for o in self.outside) + sum(c.cover[-1][1] - c.cover[0][0] for c in self.components)
+                    self.progress(RangeProgress(name, gamma, float(done / width), len(self.outside) + len(self.components),
+                                                len(stack), self.evals, self.max_evals))
         except _Budget:
             self.exhausted = True
             self.undecided.extend((lo_, hi_) for lo_, hi_, _ in stack)
@@ -172,7 +177,16 @@ class Engine:
         self._tick("stores")
         ends_made = {}
         for direction in (-1, +1):
-            e = self._make_end(ends[direction], direction, store, m)
+            info = ends[direction]
+            for _attempt in range(3):
+                e = self._make_end(info, direction, store, m)
+                if e is not None or info["kind"] != "root":
+                    break
+                # not proved at this resolution (signs varying over the float bracket): narrow it
+                a, b = self._illinois(info["a"], info["b"], 12)
+                info = self._exact_phase(a, b, direction)
+                if info is None:
+                    break
             if e is None:
                 return None
             ends_made[direction] = e
@@ -187,18 +201,22 @@ class Engine:
     # ------------------------------------------------------------------ ends
     def _find_end(self, m: Fraction, bound: Fraction, direction: int) -> Optional[dict]:
         """Locate the end beyond ``m`` toward ``bound``: a window cut, or the data of an exact root."""
-        p = self.prob
         window_end = bound == (self.wlo if direction < 0 else self.whi)
         Sb = self.floats(bound)
         if window_end and float(Sb.max()) < 1:
             return {"kind": "window", "t_in": bound}
-        a, b = m, bound  # f(a) < 0 <= f(b), f = N - 1 (floats)
+        a, b = self._illinois(m, bound, 10)
+        return self._exact_phase(a, b, direction)
+
+    def _illinois(self, a: Fraction, b: Fraction, halvings: int) -> tuple[Fraction, Fraction]:
+        """Narrow a float bracket (``N(a) < 1 <= N(b)``, estimates) by ``2^halvings`` at least,
+        by Illinois steps on ``max_j S_j - 1`` (estimates only: the exact phase decides)."""
         fa = float(self.floats(a).max()) - 1
-        fb = max(float(Sb.max()) - 1, 1e-300)
+        fb = max(float(self.floats(b).max()) - 1, 1e-300)
         W = abs(b - a)
         side = 0
-        for _ in range(48):
-            if abs(b - a) <= W / 2 ** 24 or abs(b - a) <= E.tol(b) / 4:
+        for _ in range(4 * halvings + 8):
+            if abs(b - a) <= W / 2 ** halvings or abs(b - a) <= E.tol(b) / 4:
                 break
             # Illinois step, clamped to the middle 80% of the bracket, rounded to a short dyadic
             x = a + (b - a) * Fraction(min(0.9, max(0.1, fa / (fa - fb))))
@@ -214,7 +232,7 @@ class Engine:
                 if side == 1:
                     fa /= 2
                 side = 1
-        return self._exact_phase(a, b, direction)
+        return a, b
 
     def _exact_phase(self, a: Fraction, b: Fraction, direction: int) -> Optional[dict]:
         """The hot classes at the float bracket ``[a, b]`` (a inside): their signed polynomials and
@@ -224,7 +242,7 @@ class Engine:
             Sb = self.floats(b)
             Sa = self.floats(a)
             top = float(Sb.max())
-            cand = [int(j) for j in np.argsort(-Sb, kind="stable")[:12] if Sb[j] >= min(1.0, top) - 0.05]
+            cand = [int(j) for j in np.argsort(-Sb, kind="stable")[:8] if Sb[j] >= min(1.0, top) - 0.05]
             for j in np.argsort(-Sa, kind="stable")[:2]:
                 if int(j) not in cand:
                     cand.append(int(j))
@@ -263,7 +281,7 @@ class Engine:
     def _others_ok(self, store):
         def ok(a: Fraction, b: Fraction, skip: set) -> bool:
             self._tick("store_bounds")
-            up, _ = store.bounds(a, b)
+            up = self._upper(store, a, b)
             for j in range(self.prob.M):
                 if j in skip or up[j] < 1:
                     continue
@@ -349,20 +367,24 @@ class Engine:
         done.sort(key=lambda e: e[0])
         return done
 
+    def _upper(self, store, x: Fraction, y: Fraction, inherited=None) -> np.ndarray:
+        """Rigorous per-class upper bounds on ``[x, y]``: the inherited (parent) bounds or the cheap
+        non-re-centred filter, then the re-centred bound for the classes still not below 1 (all of
+        them at once when there are many).  Which is used is a speed choice; all are rigorous."""
+        up = inherited.copy() if inherited is not None else store.upper_fast(x, y)
+        warm = [int(j) for j in np.nonzero(up >= 1)[0]]
+        if len(warm) > WARMMAX:
+            full, _ = store.bounds(x, y)
+            return np.minimum(up, full)
+        for j, v in store.upper_classes(warm, x, y).items():
+            up[j] = min(up[j], v)
+        return up
+
     def _entry(self, store, x: Fraction, y: Fraction, inherited=None):
         """``((x, y, bound, hot) or None, per-class float bounds)``: ``N_l <= bound < 1`` on
         ``[x, y]`` proved, or None; the bounds are passed on to the children."""
         self._tick("store_bounds")
-        if inherited is None:
-            up, _ = store.bounds(x, y)
-        else:
-            up = inherited.copy()
-            warm = [int(j) for j in np.nonzero(up >= 1)[0]]
-            if len(warm) > WARMMAX:
-                up, _ = store.bounds(x, y)
-            else:
-                for j, v in store.upper_classes(warm, x, y).items():
-                    up[j] = min(up[j], v)
+        up = self._upper(store, x, y, inherited)
         hot = [int(j) for j in np.nonzero(up >= 1)[0]]
         if len(hot) > HOTMAX:
             return None, up
@@ -415,18 +437,20 @@ def _short_between(a: Fraction, b: Fraction, x: Fraction) -> Fraction:
     return (lo + hi) / 2
 
 
-def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[str], None]] = None,
+def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[RangeProgress], None]] = None,
                   exact_ends: bool = True, max_evals: int = MAX_EVALS) -> RangeResult:
     """The set of t in ``window`` with ``(1+z)^(gamma+1) | a_t`` and ``N_l(b_gamma(t)) < 1``.
 
     Preconditions: ``family`` is a :class:`Family`, ``gamma >= 0``, ``ell >= 1``;
     ``window`` is ``None`` (then :func:`default_window`, proved to contain the
-    whole set) or a pair of rationals ``lo < hi``.  See the module docstring
-    for what is proved.  Undecided pieces are listed in ``.undecided`` (kind
-    ``unknown``); they are not claimed either way.
+    whole set) or a pair of rationals ``lo < hi``.  ``progress`` (optional) is called with a
+    :class:`RangeProgress` after every decided piece.  See the module docstring for what is
+    proved.  Undecided pieces are listed in ``.undecided`` (kind ``unknown``); they are not
+    claimed either way.
     """
     if not isinstance(family, Family):
         raise SchemeError("certify_range needs a one-parameter Family")
+    family.check_convergence_conditions()  # a_t(1) = 2 for every t: the theorem needs it
     if gamma < 0 or ell < 1:
         raise SchemeError("need gamma >= 0 and ell >= 1")
     frec = family_record(family)
@@ -441,7 +465,7 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     if not wlo < whi:
         raise SchemeError("window must satisfy lo < hi")
     eng = Engine(prob, (wlo, whi), max_evals, progress, exact_ends)
-    eng.run()
+    eng.run(frec["name"], gamma)
     return eng.result(frec, gamma, ell)
 
 

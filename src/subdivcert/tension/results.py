@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Optional
+from typing import NamedTuple, Optional
 
 from ..certificates import FORMAT, fmt_decimal, fmt_rational
 
@@ -11,6 +11,23 @@ HYPOTHESES = [
     "Dyn 1992, Thm 3.4 / Dyn-Levin 2002, Cor. 4.11: N_l(b_gamma) < 1 for some l implies C^gamma",
     "every coefficient of b_gamma(t)^[l] is a polynomial in t of degree <= l (a_t affine in t)",
 ]
+
+
+class RangeProgress(NamedTuple):
+    """What :func:`subdivcert.tension.certify_range` reports to its ``progress`` callback after
+    each decided piece (display only; ``str()`` is a one-line summary)."""
+
+    family: str
+    gamma: int
+    fraction: float  # width of the window decided so far / width of the window
+    leaves: int  # pieces decided (outside entries and components)
+    pending: int
+    evals: int  # evaluations so far (float and rigorous all-class)
+    max_evals: int  # the budget
+
+    def __str__(self) -> str:
+        return (f"{self.family} C^{self.gamma}: {100 * self.fraction:.1f}% of the window decided, {self.leaves} leaves, "
+                f"{self.pending} pending, {self.evals}/{self.max_evals} evaluations")
 
 
 @dataclass
@@ -56,8 +73,10 @@ class End:
         return d
 
     def decimal(self, digits: int = 12) -> str:
+        """The end for a claim's text: a decimal, or ``open at t0`` for a degenerate end
+        (the set is open at the exact t0, where ``N_l = 1``), never a bare ``0``."""
         if self.type == "degenerate":
-            return fmt_decimal(self.t_out, digits)
+            return f"open at {fmt_decimal(self.t_out, digits)}"
         if self.exact is not None:
             return fmt_decimal((self.exact.isolating[0] + self.exact.isolating[1]) / 2, digits)
         return fmt_decimal(self.t_in, digits)

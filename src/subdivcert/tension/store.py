@@ -36,15 +36,29 @@ class TaylorStore:
         self.D, self.E0 = D, E0
         n = D.shape[0]
         self.g = float(norms._gamma(64)) * 2
-        self.B = np.abs(self.D) * self.g + self.E0
-        self.slack_rel = 1e-240 * float(np.abs(self.D).sum() + 1)
+        self._B = None
+        self._absD = None
         self.ncls = prob.M
         K = -(-n // prob.M)
         self.gK = float(norms._gamma(K + 1))
         self.pad = (-n) % prob.M
         self.slack = 2.0 ** -900 * n
-        # estimate only (steers the choice of builder): the largest class sum of the a-priori error
-        self.floor = float(self._class_sum(self.E0.sum(axis=1)).max())
+        # underflow cover for the re-centring (terms dropped below 1e-250 relative): 1e-240 sum |D|,
+        # with sum |D| <= n (l+1) max |D|
+        self.slack_rel = 1e-240 * (float(np.abs(self.D).max()) * D.size + 1)
+
+    @property
+    def B(self) -> np.ndarray:
+        """``|D^| g + E0``: the error weight of a re-centring (computed on first use)."""
+        if self._B is None:
+            self._B = self.absD * self.g + self.E0
+        return self._B
+
+    @property
+    def absD(self) -> np.ndarray:
+        if self._absD is None:
+            self._absD = np.abs(self.D)
+        return self._absD
 
     def _recentre(self, lo: Fraction, hi: Fraction):
         """``(d, T, rho)``: float Taylor coefficients at the representable centre, the shift matrix, the radius."""
@@ -124,11 +138,9 @@ class TaylorStore:
         q = np.abs(p) * (1 + 2.0 ** -40)
         w = np.array([max(0.0, (ax + rho) ** i * (1 + 2.0 ** -40) - ax ** i * (1 - 2.0 ** -40)) if i else 0.0
                       for i in range(l + 1)])
-        if not hasattr(self, "_absD"):
-            self._absD = np.abs(self.D)
         gl = float(norms._gamma(l + 2)) * (1 + 2.0 ** -40)
         val = np.abs(self.D @ p)
-        rest = self._absD @ (gl * q + w) + self.E0 @ (q + w)
+        rest = self.absD @ (gl * q + w) + self.E0 @ (q + w)
         upn = (val + rest) * (1 + 2.0 ** -45)
         return self._class_sum(upn) * (1 + 2.0 ** -40) / (1 - self.gK) + self.slack + self.slack_rel
 
