@@ -1,4 +1,7 @@
-"""Figures: byte-identical regeneration, metadata stripped, lenient reading of certified ranges."""
+"""Figures: byte-identical regeneration (PNG, SVG and PDF), metadata stripped, math lettering and
+labelled axes on every panel, legends off the data, lenient reading of certified ranges."""
+import json
+import warnings
 from fractions import Fraction
 from pathlib import Path
 
@@ -7,23 +10,34 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from subdivcert import figures as FG  # noqa: E402
+from subdivcert.figures import style  # noqa: E402
 from subdivcert.reproduce import Context  # noqa: E402
 
 CHEAP = ["dfh_fig2", "clly_table3"]
 
 
-def _run(tmp: Path):
+def _run(tmp: Path, names=CHEAP):
     ctx = Context(tmp)
-    FG.produce(ctx, CHEAP)
+    FG.produce(ctx, names)
     return {p.name: p.read_bytes() for p in sorted((tmp / "figures").iterdir())}
 
 
 def test_byte_identical(tmp_path):
+    """Two runs give byte-identical PNG, SVG and PDF files (and index)."""
     a = _run(tmp_path / "a")
     b = _run(tmp_path / "b")
-    assert set(a) == {f"{n}.{e}" for n in CHEAP for e in ("png", "svg")} | {"figures.json"}
+    assert set(a) == {f"{n}.{e}" for n in CHEAP for e in ("png", "svg", "pdf")} | {"figures.json"}
     for name in a:
         assert a[name] == b[name], name
+
+
+def test_pdf_byte_identical_across_epochs(tmp_path, monkeypatch):
+    """The PDF does not depend on the clock or on a caller's SOURCE_DATE_EPOCH."""
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1234567890")
+    a, _, _ = FG.render("dfh_fig2")
+    monkeypatch.delenv("SOURCE_DATE_EPOCH")
+    b, _, _ = FG.render("dfh_fig2")
+    assert a["pdf"] == b["pdf"] and a["pdf"].startswith(b"%PDF-")
 
 
 def test_no_volatile_metadata(tmp_path):
@@ -31,6 +45,72 @@ def test_no_volatile_metadata(tmp_path):
     svg = files["dfh_fig2.svg"].decode()
     assert "<dc:date>" not in svg and "Matplotlib v" not in svg
     assert b"Software" not in files["dfh_fig2.png"]
+    pdf = files["dfh_fig2.pdf"]
+    for key in (b"/CreationDate", b"/ModDate", b"/Producer", b"/Creator", b"Matplotlib"):
+        assert key not in pdf, key
+
+
+def test_index_says_same_and_new(tmp_path):
+    _run(tmp_path)
+    idx = json.loads((tmp_path / "figures" / "figures.json").read_text())
+    assert set(idx) == set(CHEAP)
+    for name, e in idx.items():
+        assert e["same_as_paper"] and e["new"], name
+        assert e["paper_caption"], name  # both are paper figures
+        assert e["files"] == [f"figures/{name}.{f}" for f in ("png", "svg", "pdf")]
+
+
+GENERATED = Path(__file__).resolve().parents[1] / "generated"
+
+
+def _built(name):
+    """Build one figure from the committed generated/ (w*, certified ranges), drawn once:
+    a missing glyph (e.g. an en dash in cmr10) is a UserWarning, made an error here."""
+    import matplotlib
+
+    with matplotlib.rc_context(style.RC), warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fig, caption, notes = FG.FIGURES[name][2](Context(GENERATED))
+        style.render_bytes(fig)
+    return fig
+
+
+def _check_panels(name):
+    fig = _built(name)
+    for ax in fig.axes:
+        assert ax.get_xlabel() and ax.get_ylabel(), (name, ax.get_title())
+        for text in (ax.get_xlabel(), ax.get_ylabel(), ax.get_title()):
+            assert "phi" not in text.replace(r"\varphi", "") and "omega" not in text.replace(r"\omega", ""), text
+            assert "C^" not in text.replace("$C^", ""), text  # C^gamma only in mathtext
+
+
+@pytest.mark.parametrize("name", CHEAP)
+def test_every_panel_labelled_in_mathtext(name):
+    """Axis labels on every panel, and the lettering uses mathtext, not ASCII 'phi' / 'omega'."""
+    _check_panels(name)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(set(FG.FIGURES) - set(CHEAP)))
+def test_every_panel_labelled_in_mathtext_all(name):
+    _check_panels(name)
+
+
+def test_legend_outside_the_data():
+    """A legend placed by style.legend_below / legend_right does not overlap the axes it describes."""
+    import matplotlib
+
+    with matplotlib.rc_context(style.RC):
+        fig, ax = style.new_figure(4, 3)
+        a = ax[0, 0]
+        a.plot([0, 1], [0, 1], label="a curve")
+        a.set_xlabel("x")
+        leg = style.legend_right(a)
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        r = FigureCanvasAgg(fig).get_renderer()
+        fig.draw(r)
+        assert not leg.get_window_extent(r).overlaps(a.get_window_extent(r))
 
 
 def test_unknown_figure():
