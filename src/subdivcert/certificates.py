@@ -86,29 +86,6 @@ def latex_escape(s: str) -> str:
     return "".join(repl.get(ch, ch) for ch in str(s))
 
 
-def latex_table(header: Sequence[str], rows: Iterable[Sequence], caption: str = "", label: str = "", colspec: str | None = None, raw: bool = False) -> str:
-    """A booktabs ``tabular`` (inside a ``table`` float when a caption is given).
-
-    Cells are escaped unless ``raw`` (then they are trusted LaTeX, e.g. ``$\\frac{1}{4}$``).
-    The output compiles with ``booktabs`` loaded.
-    """
-    esc = (lambda s: str(s)) if raw else latex_escape
-    colspec = colspec or ("l" * len(header))
-    lines = []
-    if caption:
-        lines += [r"\begin{table}[htbp]", r"\centering", r"\small"]
-    lines += [r"\begin{tabular}{" + colspec + "}", r"\toprule", " & ".join(esc(h) for h in header) + r" \\", r"\midrule"]
-    for r in rows:
-        lines.append(" & ".join("" if v is None else esc(v) for v in r) + r" \\")
-    lines += [r"\bottomrule", r"\end{tabular}"]
-    if caption:
-        lines.append(r"\caption{" + latex_escape(caption) + "}")
-        if label:
-            lines.append(r"\label{" + label + "}")
-        lines.append(r"\end{table}")
-    return "\n".join(lines) + "\n"
-
-
 def sha256_file(path) -> str:
     h = hashlib.sha256()
     with open(path, "rb") as fh:

@@ -8,16 +8,23 @@
 
    * ``claims.tex``: one macro per ledger row of ``generated/claims.csv``
      (so ``\\claim{dfh2005}{N2}{...}{...}`` in the prose prints the published
-     value, ours, the status and the evidence) and one ``longtable`` per paper
-     with every claim and its status;
-   * ``tables_<paper>.tex``: an ``\\input`` of every ``generated/<paper>_*.tex``
-     (found by name, so each generated table is compiled; ``make test``
-     therefore shows every generated ``.tex`` compiles);
-   * ``figures.tex``: ``\\includegraphics`` of every ``generated/figures/*.png``
-     with the caption from ``figures/figures.json`` when present;
+     value, ours, the status and the evidence, typeset by
+     :func:`subdivcert.typeset.math.prose`) and one ``longtable`` per paper with
+     every claim, its status and a link to its certificate;
+   * the LaTeX twin of every ``generated/*.csv`` (:mod:`subdivcert.typeset.specs`),
+     rendered again from the CSV (so the report never shows a stale table), and
+     ``tables_<paper>.tex`` / ``appendix_tables.tex`` that ``\\input`` them under a
+     heading in words; a ``generated/*.tex`` without a CSV twin is ``\\input`` as it is;
+   * ``algebraic.tex``: every algebraic number of the tables (defining polynomial,
+     isolating interval), which the table cells link to;
+   * ``certificates.tex``: every certificate cited by a claim, linked both ways;
+   * ``figures.tex``: ``\\includegraphics`` of every ``generated/figures/*.pdf``
+     (vector; PNG only when no PDF exists) with the caption of ``figures.json``;
 2. runs ``pdflatex -interaction=nonstopmode -halt-on-error`` twice in the
    build directory with ``\\gendir`` and ``\\builddir`` defined, and
 3. exits 0, or non-zero with the first LaTeX error line (``! ...``) on stderr.
+   :func:`overfull_boxes` lists the overfull lines of the log (``tests/test_report.py``
+   fails on any wider than 1 pt).
 
 Nothing here is mathematics: the report only typesets what the producers and
 the ledger already state.
@@ -33,73 +40,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-from .certificates import atomic_write_text, latex_escape
+from .certificates import atomic_write_text
 from .ledger import COLUMNS, STATUSES
+from .typeset import specs
+from .typeset.math import prose
+from .typeset.tables import algebraic_tex
 
-# Unicode that appears in statements (Greek, relations, super/subscripts) -> LaTeX.
-# The same map declares the characters in the preamble (for generated tables we do not escape).
-UNICODE_TEX = {
-    "α": r"\alpha", "β": r"\beta", "γ": r"\gamma", "δ": r"\delta", "ε": r"\varepsilon", "θ": r"\theta",
-    "λ": r"\lambda", "μ": r"\mu", "π": r"\pi", "ρ": r"\rho", "σ": r"\sigma", "τ": r"\tau", "φ": r"\varphi",
-    "ω": r"\omega", "Ω": r"\Omega", "Π": r"\Pi", "Σ": r"\Sigma", "Δ": r"\Delta", "ℓ": r"\ell",
-    "≤": r"\le", "≥": r"\ge", "≠": r"\ne", "≈": r"\approx", "±": r"\pm", "×": r"\times", "·": r"\cdot",
-    "−": "-", "∞": r"\infty", "→": r"\to", "←": r"\leftarrow", "↦": r"\mapsto", "∈": r"\in", "∉": r"\notin",
-    "⊂": r"\subset", "⊆": r"\subseteq", "∪": r"\cup", "∩": r"\cap", "√": r"\surd", "∑": r"\sum",
-    "∏": r"\prod", "‖": r"\|", "∣": r"\mid", "⌊": r"\lfloor", "⌋": r"\rfloor", "⌈": r"\lceil", "⌉": r"\rceil",
-    "⁰": r"^{0}", "¹": r"^{1}", "²": r"^{2}", "³": r"^{3}", "⁴": r"^{4}", "⁵": r"^{5}", "⁶": r"^{6}",
-    "⁷": r"^{7}", "⁸": r"^{8}", "⁹": r"^{9}", "⁻": r"^{-}", "⁺": r"^{+}", "⁽": r"^{(}", "⁾": r"^{)}",
-    "₀": r"_{0}", "₁": r"_{1}", "₂": r"_{2}", "₃": r"_{3}", "ₙ": r"_{n}", "∀": r"\forall", "∃": r"\exists",
-    "⇒": r"\Rightarrow", "⇔": r"\Leftrightarrow", "∘": r"\circ", "…": r"\ldots", "∼": r"\sim", "≡": r"\equiv",
-}
-TEXT_UNICODE = {"–": "--", "—": "---", "‘": "`", "’": "'", "“": "``", "”": "''", "§": r"\S{}", "ö": r"\"o", "é": r"\'e",
-                "ü": r"\"u", "ä": r"\"a", "è": r"\`e", "á": r"\'a", "í": r"\'i", "ó": r"\'o", "ß": r"\ss{}", " ": "~"}
-
-
-def tex_text(s) -> str:
-    """Escape arbitrary ledger text for LaTeX text mode (also ``\\``, ``$`` and Unicode)."""
-    s = str(s).replace("\\", "\x00")
-    s = latex_escape(s).replace("$", r"\$").replace("\x00", r"\textbackslash{}")
-    out = []
-    for ch in s:
-        if ord(ch) < 128:
-            out.append(ch)
-        elif ch in UNICODE_TEX:
-            out.append(r"\ensuremath{" + UNICODE_TEX[ch] + "}")
-        elif ch in TEXT_UNICODE:
-            out.append(TEXT_UNICODE[ch])
-        else:
-            out.append(f"[U+{ord(ch):04X}]")
-    s = "".join(out)
-    # let long tokens (rationals, lists) break in narrow columns
-    return re.sub(r"([/,;=])", r"\1\\allowbreak{}", s)
-
-
-def unicode_preamble(unknown=()) -> str:
-    """``\\DeclareUnicodeCharacter`` lines for the characters of :data:`UNICODE_TEX`,
-    and a visible marker ``[U+XXXX]`` for each character in ``unknown``."""
-    lines = []
-    for ch, tex in sorted(UNICODE_TEX.items()):
-        if tex in ("-",):
-            continue
-        lines.append(r"\DeclareUnicodeCharacter{%04X}{\ensuremath{%s}}" % (ord(ch), tex))
-    for ch in sorted(set(unknown)):
-        lines.append(r"\DeclareUnicodeCharacter{%04X}{\textbf{[U+%04X]}}" % (ord(ch), ord(ch)))
-    return "\n".join(lines) + "\n"
-
-
-# non-ASCII characters that utf8 inputenc with T1 fonts already typesets
-_INPUTENC_KNOWN = set(TEXT_UNICODE) | set("àâäçèéêëîïôöùûüÿñÀÂÄÇÈÉÊËÎÏÔÖÙÛÜŸÑß§°«»¡¿£")
-
-
-def unknown_characters(files) -> list[str]:
-    """Characters in ``files`` that neither inputenc nor :data:`UNICODE_TEX` knows."""
-    out = set()
-    for f in files:
-        for ch in Path(f).read_text(encoding="utf-8", errors="replace"):
-            if ord(ch) > 127 and ch not in UNICODE_TEX and ch not in _INPUTENC_KNOWN:
-                out.add(ch)
-    return sorted(out)
-
+from .typeset.text import TEXT_UNICODE, UNICODE_TEX, tex_text, unicode_preamble, unknown_characters  # noqa: F401
 
 # ------------------------------------------------------------------ ledger
 def read_ledger(path: Path) -> list[dict]:
@@ -118,8 +65,30 @@ PAPER_SECTIONS = ("dfh2005", "clly2006")  # the papers report.tex has a section 
 _SAFE_ID = re.compile(r"^[A-Za-z0-9_=:./+\-]+$")
 
 
+PROSE_FIELDS = ("statement", "published", "ours", "evidence")  # ledger text with mathematics in it
+
+
+def _anchor(*parts) -> str:
+    """A hyperref anchor name from ledger ids (any character outside [A-Za-z0-9] becomes '-')."""
+    return ":".join(re.sub(r"[^A-Za-z0-9]", "-", str(p)) for p in parts)
+
+
+def _cert_files(r: dict) -> list[str]:
+    """The certificate files a ledger row cites (``certificates/...json``; a CSV reference is data, not a certificate)."""
+    return [c.strip() for c in re.split(r"[;,]\s*", r.get("certificate", "") or "") if c.strip().startswith("certificates/")]
+
+
+def _breakable_id(s: str) -> str:
+    """A claim id for ``\\texttt`` with break points after ``-``, ``_`` and ``/``."""
+    return re.sub(r"(-|\\_|/)", r"\1\\allowbreak{}", tex_text(s).replace(r"\allowbreak{}", ""))
+
+
+def _cert_link(path: str) -> str:
+    return r"\hyperlink{%s}{\texttt{%s}}" % (_anchor("cert", path), tex_text(path))
+
+
 def claims_tex(rows: list[dict]) -> str:
-    """Macros ``\\claim@<paper>@<id>@<field>`` and a longtable per paper."""
+    """Macros ``\\claim@<paper>@<id>@<field>``, a summary table, and a longtable per paper."""
     out = ["% generated by subdivcert.report from generated/claims.csv; do not edit", r"\makeatletter"]
     for r in rows:
         if not (_SAFE_ID.match(r.get("paper", "")) and _SAFE_ID.match(r.get("claim_id", ""))):
@@ -128,9 +97,14 @@ def claims_tex(rows: list[dict]) -> str:
         for f in COLUMNS:
             if f in ("paper", "claim_id"):
                 continue
-            out.append(r"\expandafter\def\csname claim@%s@%s@%s\endcsname{%s}"
-                       % (key, r["claim_id"], f, tex_text(r.get(f, "") or "")))
+            v = r.get(f, "") or ""
+            if f == "certificate":
+                txt = "; ".join(_cert_link(c) for c in _cert_files(r)) or (r"\texttt{%s}" % tex_text(v) if v else "")
+            else:
+                txt = prose(v) if f in PROSE_FIELDS else tex_text(v)
+            out.append(r"\expandafter\def\csname claim@%s@%s@%s\endcsname{%s}" % (key, r["claim_id"], f, txt))
         out.append(r"\expandafter\def\csname claim@%s@%s@known\endcsname{1}" % (key, r["claim_id"]))
+        out.append(r"\expandafter\def\csname claim@%s@%s@anchor\endcsname{%s}" % (key, r["claim_id"], _anchor("ledger", key, r["claim_id"])))
     out.append(r"\makeatother")
     papers = sorted({r["paper"] for r in rows})
     # summary table
@@ -148,13 +122,18 @@ def claims_tex(rows: list[dict]) -> str:
         rs = sorted((r for r in rows if r["paper"] == p), key=lambda r: r["claim_id"])
         col = r">{\raggedright\arraybackslash}p{%s\textwidth}"
         body = [r"\begingroup\footnotesize\sloppy",
-                r"\begin{longtable}{@{}" + "".join(col % w for w in ("0.15", "0.27", "0.19", "0.19", "0.09")) + "@{}}",
+                r"\begin{longtable}{@{}" + "".join(col % w for w in ("0.14", "0.24", "0.19", "0.22", "0.09")) + "@{}}",
                 r"\toprule claim (location) & statement & published & ours & status \\ \midrule \endhead",
                 r"\bottomrule \endfoot"]
         for r in rs:
-            body.append(r"\texttt{%s} (%s) & %s & %s & %s & \status{%s} \\"
-                        % (tex_text(r["claim_id"]), tex_text(r["location"]), tex_text(r["statement"]),
-                           tex_text(r["published"]), tex_text(r["ours"]), tex_text(r["status"])))
+            target = r"\hypertarget{%s}{}" % _anchor("ledger", paper_key(p), r["claim_id"])
+            certs = _cert_files(r)
+            status = r"\status{%s}" % tex_text(r["status"])
+            if certs:
+                status += r"\newline " + ", ".join(r"\hyperlink{%s}{cert.}" % _anchor("cert", c) for c in certs)
+            body.append(r"%s\texttt{%s}\newline (%s) & %s & %s & %s & %s \\"
+                        % (target, _breakable_id(r["claim_id"]), tex_text(r["location"]), prose(r["statement"]),
+                           prose(r["published"]), prose(r["ours"]), status))
         body.append(r"\end{longtable}\endgroup")
         out.append(r"\expandafter\def\csname claimledger@%s\endcsname{%%" % paper_key(p))
         out += body
@@ -170,40 +149,108 @@ def claims_tex(rows: list[dict]) -> str:
     return "\n".join(out) + "\n"
 
 
-def tables_tex(gen: Path, prefix: str) -> str:
-    """``\\input`` every ``gen/<prefix>*.tex`` (sorted), each after a heading naming the file."""
-    files = sorted(gen.glob(prefix + "*.tex"))
-    out = [f"% generated by subdivcert.report: every {prefix}*.tex in generated/"]
-    if not files:
-        out.append(r"\emph{No generated tables \texttt{%s} in this build.}" % tex_text(prefix + "*.tex"))
-    for f in files:
-        out.append(r"\par\medskip\noindent\textbf{\texttt{generated/%s}}\par\nopagebreak" % tex_text(f.name))
-        out.append(r"\begingroup\small\gentables\input{\gendir/%s}\endgroup" % f.name)
-        out.append(r"\FloatBarrier")
+def certificates_tex(rows: list[dict]) -> str:
+    """The certificates cited by the ledger, each linked back to the claims that cite it."""
+    cited: dict[str, list[dict]] = {}
+    for r in rows:
+        for c in _cert_files(r):
+            cited.setdefault(c, []).append(r)
+    out = ["% generated by subdivcert.report: every certificate the ledger cites"]
+    if not cited:
+        return "\n".join(out + [r"\emph{No certificate is cited in this build.}"]) + "\n"
+    out += [r"\begingroup\footnotesize", r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{0.44\textwidth}>{\raggedright\arraybackslash}p{0.52\textwidth}@{}}",
+            r"\toprule certificate (\texttt{generated/}\dots) & cited by the claims \\ \midrule \endhead", r"\bottomrule \endfoot"]
+    for c in sorted(cited):
+        links = ", ".join(r"\hyperlink{%s}{\texttt{%s}}" % (_anchor("ledger", paper_key(r["paper"]), r["claim_id"]), tex_text(r["claim_id"]))
+                          for r in sorted(cited[c], key=lambda r: (r["paper"], r["claim_id"])))
+        out.append(r"\hypertarget{%s}{}\texttt{%s} & %s \\" % (_anchor("cert", c), tex_text(c), links))
+    out += [r"\end{longtable}", r"\endgroup"]
     return "\n".join(out) + "\n"
 
 
+# ------------------------------------------------------------------ tables
+def _twins(gen: Path) -> dict[str, str]:
+    """``{file name: LaTeX}``: the twin of every CSV in ``gen`` that has a spec, rendered from the CSV."""
+    out = {}
+    for csvp in sorted(gen.glob("*.csv")):
+        if csvp.stem in specs.TWINS:
+            out.update(specs.twin_files(csvp.stem, csvp.read_text(encoding="utf-8")))
+    return out
+
+
+def _input_table(name: str, heading: str, where: str, level: str = "subsubsection") -> list[str]:
+    return [r"\%s{%s}" % (level, heading), r"\begingroup\gentables\input{%s/%s}\endgroup" % (where, name), r"\FloatBarrier"]
+
+
+def tables_tex(gen: Path, prefix: str, twins: dict | None = None) -> str:
+    """``\\input`` the main-text tables of ``prefix`` (the CSV twins, rendered into the build directory,
+    then any ``gen/<prefix>*.tex`` without a CSV twin), each under a heading in words."""
+    twins = _twins(gen) if twins is None else twins
+    out = [f"% generated by subdivcert.report: the tables {prefix}* (twins of the CSVs in generated/)"]
+    order = {f"{stem}.tex" if k == 0 else f"{stem}_all.tex": (i, k) for i, (stem, tabs) in enumerate(specs.TWINS.items())
+             for k in range(len(tabs))}
+    names = sorted((n for n in twins if n.startswith(prefix) and not specs.tables_of(n).appendix), key=order.get)
+    extra = sorted(f.name for f in gen.glob(prefix + "*.tex") if f.name not in twins and f.stem[:-4] not in specs.TWINS
+                   and f.stem not in specs.TWINS)
+    if not names and not extra:
+        out.append(r"\emph{No generated tables \texttt{%s} in this build.}" % tex_text(prefix + "*"))
+    for n in names:
+        out += _input_table(n, specs.tables_of(n).title, r"\builddir/twins")
+    for n in extra:
+        out += _input_table(n, "Further table (%s)" % tex_text(n), r"\gendir")
+    return "\n".join(out) + "\n"
+
+
+def appendix_tables_tex(twins: dict) -> str:
+    """The long listings (appendix twins), in the order of :data:`subdivcert.typeset.specs.TWINS`."""
+    out = ["% generated by subdivcert.report: the long tables"]
+    for stem, tabs in specs.TWINS.items():
+        for k, t in enumerate(tabs):
+            name = f"{stem}.tex" if k == 0 else f"{stem}_all.tex"
+            if t.appendix and name in twins:
+                out += _input_table(name, t.title, r"\builddir/twins", "subsection")
+    return "\n".join(out) + "\n"
+
+
+def algebraic_numbers(gen: Path) -> list:
+    """Every algebraic number the tables print (:meth:`subdivcert.typeset.tables.Table.algebraic`), in table order."""
+    from .typeset.tables import read_csv
+
+    algs = []
+    for stem, tabs in specs.TWINS.items():
+        p = gen / f"{stem}.csv"
+        if p.exists():
+            rows = read_csv(p.read_text(encoding="utf-8"))
+            algs += tabs[0].algebraic(rows)
+    return algs
+
+
 def figures_tex(gen: Path) -> str:
+    """Every figure, as vector PDF (PNG only where no PDF exists), with its caption from figures.json."""
     import json
 
     figdir = gen / "figures"
-    pngs = sorted(figdir.glob("*.png")) if figdir.is_dir() else []
-    captions = {}
+    stems = sorted({p.stem for p in figdir.glob("*.pdf")} | {p.stem for p in figdir.glob("*.png")}) if figdir.is_dir() else []
+    index = {}
     idx = figdir / "figures.json"
     if idx.exists():
         try:
-            captions = {k: v.get("caption", "") for k, v in json.loads(idx.read_text()).items()}
-        except (ValueError, AttributeError):
-            captions = {}
-    out = ["% generated by subdivcert.report: every generated/figures/*.png"]
-    if not pngs:
+            index = json.loads(idx.read_text())
+        except ValueError:
+            index = {}
+    out = ["% generated by subdivcert.report: every generated/figures/*.pdf"]
+    if not stems:
         out.append(r"\emph{No figures in this build (\texttt{generated/figures/} is empty or absent).}")
-    for p in pngs:
-        cap = captions.get(p.stem, "") or p.stem
+    for stem in stems:
+        e = index.get(stem, {}) if isinstance(index.get(stem), dict) else {}
+        cap = e.get("caption", "")
+        # figures.json written by subdivcert.figures >= this version holds LaTeX captions (with "same_as_paper")
+        cap = cap if "same_as_paper" in e else tex_text(cap or stem)
+        fname = f"{stem}.pdf" if (figdir / f"{stem}.pdf").exists() else f"{stem}.png"
         out += [r"\begin{figure}[htbp]\centering",
-                r"\IfFileExists{\gendir/figures/%s}{\includegraphics[width=0.8\textwidth,height=0.4\textheight,keepaspectratio]{\gendir/figures/%s}}{\fbox{missing %s}}"
-                % (p.name, p.name, tex_text(p.name)),
-                r"\caption{%s (\texttt{generated/figures/%s}; estimate-level plot)}" % (tex_text(cap), tex_text(p.name)),
+                r"\IfFileExists{\gendir/figures/%s}{\includegraphics[width=\textwidth,height=0.62\textheight,keepaspectratio]{\gendir/figures/%s}}{\fbox{missing %s}}"
+                % (fname, fname, tex_text(fname)),
+                r"\caption{%s Plotted values are estimates; the numbers they illustrate are certified in the tables.}\label{fig:%s}" % (cap, stem.replace("_", "-")),
                 r"\end{figure}", r"\FloatBarrier"]
     return "\n".join(out) + "\n"
 
@@ -212,21 +259,52 @@ def write_inputs(gen: Path, build: Path) -> list[str]:
     """Write the data-driven LaTeX into ``build``; returns the file names."""
     build.mkdir(parents=True, exist_ok=True)
     rows = read_ledger(gen / "claims.csv")
+    twins = _twins(gen)
     files = {
         "claims.tex": claims_tex(rows),
-        "tables_dfh2005.tex": tables_tex(gen, "dfh2005_"),
-        "tables_clly2006.tex": tables_tex(gen, "clly2006_"),
-        "tables_core.tex": tables_tex(gen, "schemes"),
+        "certificates.tex": certificates_tex(rows),
+        "tables_dfh2005.tex": tables_tex(gen, "dfh2005_", twins),
+        "tables_clly2006.tex": tables_tex(gen, "clly2006_", twins),
+        "tables_core.tex": tables_tex(gen, "schemes", twins),
+        "appendix_tables.tex": appendix_tables_tex(twins),
+        "algebraic.tex": algebraic_tex(algebraic_numbers(gen)) if twins else "\\emph{No tables in this build.}\n",
         "figures.tex": figures_tex(gen),
     }
-    unknown = unknown_characters(sorted(gen.glob("*.tex")))
+    files.update({f"twins/{n}": t for n, t in twins.items()})
+    unknown = unknown_characters(sorted(gen.glob("*.tex")) + sorted(gen.glob("*.csv")))
     if unknown:
         print("subdivcert.report: warning: generated tables use characters LaTeX does not know, shown as [U+XXXX]: "
               + " ".join(f"U+{ord(c):04X}" for c in unknown), file=sys.stderr)
     files["unicode.tex"] = unicode_preamble(unknown)
     for name, text in files.items():
+        (build / name).parent.mkdir(parents=True, exist_ok=True)
         atomic_write_text(build / name, text)
     return sorted(files)
+
+
+_OVERFULL = re.compile(r"^Overfull \\hbox \((?P<pt>[0-9.]+)pt too wide\) (?P<where>.*)$", re.M)
+
+
+def overfull_boxes(log: str, tolerance_pt: float = 0.0) -> list[tuple[float, str]]:
+    """``[(points too wide, where), ...]`` of the ``Overfull \\hbox`` lines of a LaTeX log, wider than
+    ``tolerance_pt``; ``where`` names the input file (tracked from the log's ``(file`` ... ``)`` nesting,
+    a heuristic that only serves the message) and the line numbers."""
+    out = []
+    for m in _OVERFULL.finditer(log):
+        pt = float(m.group("pt"))
+        if pt > tolerance_pt:
+            out.append((pt, f"{_input_file_at(log, m.start())}: {m.group('where')}"))
+    return out
+
+
+def _input_file_at(log: str, pos: int) -> str:
+    stack: list[str] = []
+    for t in re.finditer(r"\((/[^\s()]+|\./[^\s()]+)|\)", log[:pos]):
+        if t.group(1):
+            stack.append(t.group(1))
+        elif stack:
+            stack.pop()
+    return Path(stack[-1]).name if stack else "?"
 
 
 # ------------------------------------------------------------------ pdflatex
@@ -271,6 +349,7 @@ def build(pdf: Path, gen: Path, proofs: Path, runs: int = 2, pdflatex: str = "pd
                % (gd, _tex_path(bdir), _tex_path(proofs), _tex_path(src)))
     env = dict(os.environ)
     env["TEXINPUTS"] = os.pathsep.join([str(proofs.resolve()), str(bdir.resolve()), ""])
+    env["max_print_line"] = "100000"  # unwrapped log lines, so overfull_boxes can name the file
     for _ in range(runs):
         r = subprocess.run([exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape",
                             f"-jobname={job}", f"-output-directory={bdir.resolve()}", cmdline],

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Optional
 
-from .certificates import atomic_write_bytes, atomic_write_text, json_text, write_manifest
+from .certificates import atomic_write_bytes, atomic_write_text, csv_text, json_text, write_manifest
 from .ledger import Claim, errata_md, ledger_csv
 
 # name -> "module:function"; imported lazily so a missing optional piece is a clear error
@@ -51,6 +51,17 @@ class Context:
 
     def write_json(self, rel: str, obj) -> Path:
         return self.write_text(rel, json_text(obj))
+
+    def write_table(self, stem: str, header, rows) -> Path:
+        """Write ``<stem>.csv`` and its LaTeX twin(s) ``<stem>.tex`` (:mod:`subdivcert.typeset.specs`):
+        the twin is a function of the CSV text alone, so the two always agree."""
+        from .typeset.specs import twin_files
+
+        text = csv_text(header, rows)
+        p = self.write_text(f"{stem}.csv", text)
+        for name, tex in twin_files(stem, text).items():
+            self.write_text(name, tex)
+        return p
 
     def map(self, fn, items, label: Optional[str] = None):
         """Run ``fn`` over ``items`` (results in order) through the executor.

@@ -18,7 +18,7 @@ from fractions import Fraction
 from typing import Optional
 
 from . import norms
-from .certificates import FORMAT, fmt_decimal, fmt_rational, latex_table, scheme_record, csv_text
+from .certificates import FORMAT, fmt_decimal, fmt_rational, scheme_record
 from .schemes import Scheme, SchemeError
 
 HYPOTHESES = [
@@ -98,7 +98,7 @@ def produce(ctx):
     names = [n for n, _ in _named_schemes()]
     ctx.progress(f"[core] certifying {len(names)} named schemes")
     results = ctx.map(_certify_task, names)
-    rows, tex_rows = [], []
+    rows = []
     for name, cert, k, props in results:
         certfile = ""
         if cert is not None:
@@ -110,11 +110,7 @@ def produce(ctx):
             cert.gamma if cert else "", cert.ell if cert else "", fmt_rational(cert.norm) if cert else "",
             fmt_decimal(cert.norm) if cert else "", certfile,
         ])
-        tex_rows.append([name, f"[{props['support'][0]}, {props['support'][1]}]", k, props["reproduction_degree"],
-                         f"C^{cert.gamma}" if cert else "--", cert.ell if cert else "", fmt_decimal(cert.norm, 8) if cert else ""])
     header = ["name", "mask_lo", "mask_hi", "phi_lo", "phi_hi", "factor_order", "generation_degree", "reproduction_degree",
               "parametrization_shift", "symmetric", "gamma", "ell", "norm_exact", "norm_decimal", "certificate"]
-    ctx.write_text("schemes.csv", csv_text(header, rows))
-    ctx.write_text("schemes.tex", latex_table(["scheme", "mask support", "(1+z) order", "repr. degree", "certified", "ell", "N_ell"],
-                                              tex_rows, caption="Named schemes: properties and certified smoothness (ell <= 16).", label="tab:schemes"))
+    ctx.write_table("schemes", header, rows)
     return []

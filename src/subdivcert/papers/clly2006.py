@@ -25,7 +25,7 @@ import time
 from fractions import Fraction
 from typing import Optional
 
-from ..certificates import csv_text, fmt_decimal, fmt_rational, latex_table
+from ..certificates import fmt_decimal, fmt_rational
 from ..ledger import Claim
 
 PAPER = "CLLY2006"
@@ -322,8 +322,7 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
             claims.append(Claim(PAPER, f"T4next-L{L:02d}-C{gamma}", "Table 4, p. 358 (beyond the table)",
                                 f"C^{gamma} (next above the paper's maximum) for some omega, S_{L}", "not listed", ours,
                                 status, cert, summ["reason"] if kind == "unknown" else "the paper lists no omega for this order"))
-    ctx.write_text("clly2006_table4.csv", csv_text(header, rows))
-    ctx.write_text("clly2006_table4.tex", _table4_tex(res_by, Ls))
+    ctx.write_table("clly2006_table4", header, rows)
 
     # distribution of differences
     if diffs:
@@ -336,8 +335,8 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
         claims.append(Claim(PAPER, "T4-summary", "Table 4, p. 358", "Distribution of endpoint differences (ours - published)",
                             "Table 4", dist, "reproduced" if within == n else "differs", "clly2006_table4.csv",
                             "per-entry evidence (exact N_13 at the published endpoints) in clly2006_table4.csv"))
-        ctx.write_text("clly2006_table4_diffs.csv", csv_text(["L", "gamma", "diff_lower", "diff_upper"],
-                                                               [[a, b, f"{c:.6e}", f"{d:.6e}"] for a, b, c, d in diffs]))
+        ctx.write_table("clly2006_table4_diffs", ["L", "gamma", "diff_lower", "diff_upper"],
+                        [[a, b, f"{c:.6e}", f"{d:.6e}"] for a, b, c, d in diffs])
 
     # sign rule
     claims.append(_sign_rule_claim(res_by, Ls))
@@ -356,36 +355,6 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
     claims += _theorem3(ctx, res_by, [L for L in Ls if L <= 8])
     ctx.progress(f"[clly2006] all done in {time.perf_counter() - t_start:.1f} s")
     return claims
-
-
-def _table4_tex(res_by, Ls) -> str:
-    out = []
-    for blk in range(0, len(Ls), 4):
-        Lb = Ls[blk:blk + 4]
-        gmax = max(max(TABLE4_PRINTED[L]) + 1 for L in Lb)
-        rows = []
-        for g in range(gmax + 1):
-            row = [f"$C^{{{g}}}$"]
-            for L in Lb:
-                rec_summ = res_by.get((L, g))
-                if rec_summ is None:
-                    row.append("")
-                    continue
-                rec, summ = rec_summ
-                if summ["kind"] == "point":
-                    t, _, nv, inside = summ["points"][0]
-                    row.append(f"${fmt_rational(t)}$" if inside else "--")
-                elif summ["kind"] == "interval":
-                    c = summ["components"][0]
-                    row.append(f"{fmt_decimal(c['lower'], 8)}, {fmt_decimal(c['upper'], 8)}")
-                else:
-                    row.append("--")
-            rows.append(row)
-        out.append(latex_table(["$L$"] + [str(L) for L in Lb], rows, raw=True, colspec="l" + "c" * len(Lb)))
-    cap = (r"CLLY 2006 Table 4 regenerated: $\omega$ ranges with $N_{13}(b_\gamma) < 1$ proved on the whole interval; "
-           r"endpoints to 8 significant digits; -- = not certified for any $\omega$; last row of each block: the next order.")
-    return (r"\begin{table}[htbp]" + "\n" + r"\centering\small" + "\n" + "\n".join(out) + r"\caption{" + cap + "}\n"
-            + r"\label{tab:clly-table4}" + "\n" + r"\end{table}" + "\n")
 
 
 def _sign_rule_claim(res_by, Ls) -> Claim:
@@ -466,11 +435,7 @@ def _table1(ctx, res_by, Ls) -> list[Claim]:
                                         ourtxt, "differs", "", "the paper's two tables disagree beyond rounding"))
         claims.append(Claim(PAPER, f"T1-range-L{L:02d}", "Table 1, p. 354", f"maximal smoothness of S_{L} and its omega range",
                             pubtxt, ourtxt, st, f"certificates/clly2006/S{L}_C{g}.json"))
-    ctx.write_text("clly2006_table1.csv", csv_text(["L", "gamma", "published_lower", "published_upper", "lower", "upper", "status"], rows))
-    ctx.write_text("clly2006_table1.tex", latex_table(["$L$", "$C^\\gamma$", "published", "certified (8 digits)", "status"],
-                                                      [[r[0], f"$C^{{{r[1]}}}$", f"{r[2]}, {r[3]}", f"{r[4]}, {r[5]}", r[6]] for r in rows],
-                                                      caption="CLLY 2006 Table 1: maximal smoothness and omega range, published vs certified (l = 13).",
-                                                      label="tab:clly-table1", raw=True))
+    ctx.write_table("clly2006_table1", ["L", "gamma", "published_lower", "published_upper", "lower", "upper", "status"], rows)
     return claims
 
 
@@ -502,11 +467,8 @@ def _table2(ctx, res_by, dd) -> list[Claim]:
         claims.append(Claim(PAPER, f"T2-L{L:02d}", "Table 2, p. 355", f"max smoothness: DD {L}-point vs S_{L} (l <= 13)",
                             f"DD C^{pdd}, S_L C^{ps}", f"DD C^{g_dd} (l = {l_dd}), S_L C^{g_s}", st,
                             f"certificates/clly2006/S{L}_C{g_s}.json", flag))
-    ctx.write_text("clly2006_table2.csv", csv_text(["L", "DD_published", "DD_certified", "SL_published", "SL_certified",
-                                                     "SL_table4_max", "status", "flag"], rows))
-    ctx.write_text("clly2006_table2.tex", latex_table(["$L$", "DD (paper)", "DD (ours)", "$S_L$ (paper)", "$S_L$ (ours)", "Table 4 max"],
-                                                      [r[:6] for r in rows], caption="CLLY 2006 Table 2 regenerated (certified, l <= 13).",
-                                                      label="tab:clly-table2"))
+    ctx.write_table("clly2006_table2", ["L", "DD_published", "DD_certified", "SL_published", "SL_certified",
+                                        "SL_table4_max", "status", "flag"], rows)
     return claims
 
 
@@ -607,11 +569,8 @@ def _table3(ctx, res_by) -> list[Claim]:
         cert, _ = max_smoothness(s, ell_max=ELL)
         rows.append([name, f"[{p['phi_support'][0]}, {p['phi_support'][1]}]", f"C^{cert.gamma}" if cert else "--",
                      cert.ell if cert else "", p["reproduction_degree"], approx])
-    ctx.write_text("clly2006_table3.csv", csv_text(["scheme", "phi_support", "smoothness", "ell", "reproduction_degree",
-                                                     "approximation_order"], rows))
-    ctx.write_text("clly2006_table3.tex", latex_table(["scheme", "support of $\\varphi$", "smoothness", "$\\ell$", "repr. degree", "approx. order"],
-                                                      rows, caption="CLLY 2006 Table 3 (support, certified smoothness, reproduction degree, "
-                                                      "approximation order = reproduction degree + 1).", label="tab:clly-table3"))
+    ctx.write_table("clly2006_table3", ["scheme", "phi_support", "smoothness", "ell", "reproduction_degree",
+                                        "approximation_order"], rows)
     txt = "; ".join(f"{r[0]}: support {r[1]}, {r[2]}, reproduces degree {r[4]}, order {r[5]}" for r in rows)
     return [Claim(PAPER, "T3", "Table 3, p. 357", "cubic B-spline vs DD4 vs S_4: support, smoothness, reproduction, approximation order",
                   "S_4 C^3 with larger support [-4,4], reproduces cubics", txt, "reproduced", "clly2006_table3.csv")]
@@ -671,5 +630,5 @@ def _theorem3(ctx, res_by, Ls) -> list[Claim]:
                          f"fitted order {slope:.2f} (estimate; f = cos, omega = {w}, tau = {tau}, K = {K} levels, h = 2^-{ks[0]}..2^-{ks[-1]})",
                          "reproduced" if slope > L - 0.6 else "differs", "clly2006_theorem3.csv",
                          "floating-point convergence study: an estimate, not a proof"))
-    ctx.write_text("clly2006_theorem3.csv", csv_text(["L", "omega", "tau", "k0", "levels", "max_error_estimate"], rows))
+    ctx.write_table("clly2006_theorem3", ["L", "omega", "tau", "k0", "levels", "max_error_estimate"], rows)
     return out

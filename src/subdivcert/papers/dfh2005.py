@@ -63,7 +63,7 @@ import mpmath
 import sympy
 
 from ..approximation import convergence_study
-from ..certificates import FORMAT, csv_text, family_record, fmt_decimal, fmt_rational, latex_table, scheme_record
+from ..certificates import FORMAT, family_record, fmt_decimal, fmt_rational, scheme_record
 from ..families import chaikin, dfh_2n_point, dfh_four_point, dfh_tension, lagrange_weights
 from ..holder import arb_interval, holder_bounds, lower_bound
 from ..laurent import Laurent, to_fraction
@@ -171,9 +171,10 @@ def _smooth_cert(scheme: Scheme, gamma: int, ell: int, value: Fraction, claim: s
 
 
 def _write_table(ctx, stem: str, header, rows, caption: str, tex_header=None, tex_rows=None):
-    ctx.write_text(f"{stem}.csv", csv_text(header, rows))
-    ctx.write_text(f"{stem}.tex", latex_table(tex_header or header, tex_rows if tex_rows is not None else rows,
-                                             caption=caption, label="tab:" + stem.replace("_", "-")))
+    """``<stem>.csv`` and its LaTeX twin, which :mod:`subdivcert.typeset.specs` derives from the CSV
+    (heading, caption and column formats live there; ``caption``, ``tex_header`` and ``tex_rows``
+    are no longer used and stay only so that the call sites need not change)."""
+    ctx.write_table(stem, header, rows)
 
 
 # ---------------------------------------------------------------- §2: eq. (1)-(2)
@@ -453,11 +454,7 @@ def _sec23(ctx, add, shared):
     # Theorem 3: convergence study
     st = convergence_study(s, "sin", ks=(1, 2, 3, 4, 5, 6), tau=Fraction(-1, 2), expected_order=4)
     st2 = convergence_study(s, "exp", ks=(1, 2, 3, 4, 5, 6), tau=Fraction(-1, 2), expected_order=4)
-    ctx.write_text("dfh2005_convergence.csv", csv_text(st.csv_header, st.rows() + st2.rows()))
-    ctx.write_text("dfh2005_convergence.tex", latex_table(["g", "h", "max error (estimate)", "local order (estimate)"],
-                                                          [[r[1], r[4], r[6], r[7]] for r in st.rows() + st2.rows()],
-                                                          caption="DFH Thm 3: errors of the limit of eq. (1) from data g((i-1/2)h) (estimates, mpmath 60 digits, exact phi).",
-                                                          label="tab:dfh2005-convergence"))
+    ctx.write_table("dfh2005_convergence", st.csv_header, st.rows() + st2.rows())
     fo = min(st.fitted_order, st2.fitted_order)
     add(Claim(PAPER, "thm3-order", "§3, Thm 3", "approximation order 4 from data g((i - 1/2)h)", "4",
               f"fitted order {st.fitted_order:.3f} (sin), {st2.fitted_order:.3f} (exp) [estimate]; proof: cubic reproduction (Lemma 2) + locality",
@@ -661,7 +658,7 @@ def _c2_range(ctx, add, fam, rows, end2, shared):
         ctx.write_json(_cert_path(f"tension_C2_l{ell}"), rec)
         comps = r.components
         if len(comps) != 1:
-            table.append([ell, r.kind, len(comps), "", "", "", "", ""])
+            table.append([ell, r.kind, len(comps), "", "", "", "", "", "", ""])
             continue
         c = comps[0]
         up = c.upper
@@ -669,8 +666,9 @@ def _c2_range(ctx, add, fam, rows, end2, shared):
         lo_e, hi_e = (ex.isolating if ex is not None else (up.t_in, up.t_out))
         table.append([ell, r.kind, 1, fmt_rational(c.lower.t_in), fmt_rational(min(lo_e, hi_e)), fmt_rational(max(lo_e, hi_e)),
                       ex.decimal if ex is not None else fmt_decimal(up.t_in, 15, "down"),
-                      "" if ex is None else " ".join(map(str, ex.defining_poly))])
-    header = ["ell", "kind", "components", "lower_t_in", "upper_end_lo", "upper_end_hi", "upper_end_decimal", "upper_end_defining_poly"]
+                      "" if ex is None else " ".join(map(str, ex.defining_poly)), c.lower.type, fmt_rational(c.lower.t_out)])
+    header = ["ell", "kind", "components", "lower_t_in", "upper_end_lo", "upper_end_hi", "upper_end_decimal", "upper_end_defining_poly",
+              "lower_end", "lower_t_out"]
     _write_table(ctx, "dfh2005_c2_range", header, table,
                  "DFH eq. (6): the certified C^2 range for each l (tension engine; upper end as rational enclosure or exact algebraic number).",
                  tex_header=["l", "lower t_in", "upper end (certified)"], tex_rows=[[t[0], fmt_decimal(Fraction(t[3]), 3) if t[3] else "", t[6]] for t in table])
@@ -979,11 +977,7 @@ def _tight_scheme_claims(ctx, add, ws):
     ok = rep["tau"] == R(-1, 2) and rep[0] == "all w" and rep[1] == "all w" and rep[2] == [R(1, 128)] and rep[3] == [R(1, 128)] and rep[4] == []
     wq = Fraction(1372292920876826, 10 ** 17)  # a rational next to w* for the illustration (w* itself is irrational)
     st = convergence_study(dfh_tension().at(wq), "sin", ks=(2, 3, 4, 5, 6), tau=Fraction(-1, 2), expected_order=2)
-    ctx.write_text("dfh2005_tight_convergence.csv", csv_text(st.csv_header, st.rows()))
-    ctx.write_text("dfh2005_tight_convergence.tex", latex_table(["h", "max error (estimate)", "local order (estimate)"],
-                                                                [[r[4], r[6], r[7]] for r in st.rows()],
-                                                                caption="DFH §4: the tight scheme (w = 0.01372292920876826, next to w*) has order 2 (estimates).",
-                                                                label="tab:dfh2005-tight-convergence"))
+    ctx.write_table("dfh2005_tight_convergence", st.csv_header, st.rows())
     add(Claim(PAPER, "tight-order", "§4, p. 6", "the tight scheme has support size 7 and accuracy only O(h^2)", "support size 7; O(h^2)",
               f"support [-4, 3] (size 7) for every w != 0; reproduction (tau = -1/2) of x^0, x^1 for all w, of x^2 and x^3 only at w = {rep[2]}, of x^4 never: "
               f"so order 2 at w* (irrational, != 1/128); fitted order {st.fitted_order:.3f} at w = {wq} [estimate]",
@@ -1140,8 +1134,4 @@ def _sec5(ctx, add, shared=None):
                                          "upper", "upper_decimal", "upper_word", "exact", "upper_closed_form", "status"], hrows,
                  "DFH §5: Hölder regularity of the 2n-point schemes, certified lower/upper bounds vs the published R_H.",
                  tex_header=["n", "published", "lower (certified, l<=16; extended)", "upper (certified)", "exact / upper closed form", "class"], tex_rows=tex)
-    ctx.write_text("dfh2005_sec5_convergence.csv", csv_text(results[0]["study"].csv_header, conv))
-    ctx.write_text("dfh2005_sec5_convergence.tex", latex_table(["scheme", "h", "max error (estimate)", "local order (estimate)"],
-                                                               [[r[0], r[4], r[6], r[7]] for r in conv],
-                                                               caption="DFH §5: convergence studies of the 2n-point schemes, g = sin, data g((i-1/2)h) (estimates).",
-                                                               label="tab:dfh2005-sec5-convergence"))
+    ctx.write_table("dfh2005_sec5_convergence", results[0]["study"].csv_header, conv)
