@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from subdivcert import report
+from subdivcert.typeset import specs
 from subdivcert.certificates import csv_text
 from subdivcert.ledger import COLUMNS
 
@@ -38,18 +39,81 @@ def _pdf_ok(p: Path):
     assert p.exists() and p.read_bytes()[:5] == b"%PDF-"
 
 
-def test_report_compiles_with_committed_generated(tmp_path, capsys):
-    pdf = tmp_path / "build" / "report.pdf"
+@pytest.fixture(scope="module")
+def committed_build(tmp_path_factory):
+    """The report built once from the committed generated/ (two pdflatex passes)."""
+    pdf = tmp_path_factory.mktemp("build") / "report.pdf"
     rc = report.main([str(pdf), "--generated", str(GENERATED), "--proofs", str(PROOFS)])
-    err = capsys.readouterr().err
-    assert rc == 0, err
+    return rc, pdf
+
+
+def test_report_compiles_with_committed_generated(committed_build):
+    rc, pdf = committed_build
+    assert rc == 0
     _pdf_ok(pdf)
-    # every generated table was \input (so it compiled)
-    inputs = (pdf.parent / "tables_dfh2005.tex").read_text() + (pdf.parent / "tables_clly2006.tex").read_text() \
-        + (pdf.parent / "tables_core.tex").read_text()
-    for t in GENERATED.glob("*.tex"):
-        if t.name.startswith(("dfh2005_", "clly2006_", "schemes")):
-            assert t.name in inputs
+    # every CSV's LaTeX twin was \input (so it compiled), in the main text or the appendix
+    inputs = "".join((pdf.parent / f).read_text() for f in ("tables_dfh2005.tex", "tables_clly2006.tex", "tables_core.tex",
+                                                             "appendix_tables.tex"))
+    for c in GENERATED.glob("*.csv"):
+        if c.stem in specs.NOT_TWINNED:
+            continue
+        assert f"twins/{c.stem}.tex" in inputs, c.name
+
+
+def test_every_generated_csv_has_a_latex_twin():
+    """Each CSV in generated/ has a twin spec (claims.csv is printed as the ledgers), and its twin renders."""
+    for c in sorted(GENERATED.glob("*.csv")):
+        if c.stem in specs.NOT_TWINNED:
+            continue
+        assert c.stem in specs.TWINS, f"{c.name} has no LaTeX twin: add one to subdivcert.typeset.specs.TWINS"
+        files = specs.twin_files(c.stem, c.read_text())
+        assert f"{c.stem}.tex" in files
+
+
+def test_committed_twins_are_current():
+    """generated/<stem>.tex is what the spec makes of generated/<stem>.csv (fails until `make reproduce-tables`
+    has rewritten the twins after a change of subdivcert.typeset)."""
+    stale = [c.stem for c in sorted(GENERATED.glob("*.csv")) if c.stem in specs.TWINS
+             and any(not (GENERATED / n).exists() or (GENERATED / n).read_text() != t
+                     for n, t in specs.twin_files(c.stem, c.read_text()).items())]
+    assert not stale, f"stale LaTeX twins in generated/ (run make reproduce-tables): {stale}"
+
+
+def test_zero_overfull_boxes(committed_build):
+    """No line of the report sticks out into the margin: every ``Overfull \\hbox`` of the log is <= 1 pt."""
+    rc, pdf = committed_build
+    assert rc == 0
+    log = (pdf.parent / "report.log").read_text(errors="replace")
+    bad = report.overfull_boxes(log, tolerance_pt=1.0)
+    assert not bad, f"{len(bad)} overfull boxes wider than 1 pt, e.g. {bad[:5]}"
+
+
+def test_pdf_metadata_and_links(committed_build):
+    """hyperref metadata (title, author) and the claim <-> certificate cross-links."""
+    rc, pdf = committed_build
+    data = pdf.read_bytes()
+    assert _info(data, "Title").startswith("subdivcert: a verification report") and _info(data, "Author").startswith("subdivcert")
+    claims = (pdf.parent / "claims.tex").read_text()
+    certs = (pdf.parent / "certificates.tex").read_text()
+    assert r"\hyperlink{cert:" in claims and r"\hypertarget{ledger:" in claims
+    assert r"\hypertarget{cert:" in certs and r"\hyperlink{ledger:" in certs
+
+
+def _info(pdf: bytes, key: str) -> str:
+    """A string entry of the PDF's Info dictionary (literal string, octal escapes decoded)."""
+    import re
+
+    m = re.search(rb"/" + key.encode() + rb"\s*\(((?:\\.|[^\\)])*)\)", pdf)
+    assert m, f"no /{key} in the PDF"
+    raw = re.sub(rb"\\([0-7]{3})", lambda g: bytes([int(g.group(1), 8)]), m.group(1))
+    return re.sub(rb"\\(.)", rb"\1", raw).decode("latin-1")
+
+
+def test_overfull_boxes_parses_the_log():
+    log = ("(/x/report.tex (/x/twins/t.tex\nOverfull \\hbox (53.54106pt too wide) in paragraph at lines 185--185\n)"
+           "\nOverfull \\hbox (0.5pt too wide) in alignment at lines 3--4\n)")
+    assert report.overfull_boxes(log, 1.0) == [(53.54106, "t.tex: in paragraph at lines 185--185")]
+    assert len(report.overfull_boxes(log)) == 2
 
 
 def _build_from(tmp_path, capsys, files: dict[str, str]):
