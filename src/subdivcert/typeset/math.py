@@ -476,8 +476,19 @@ def prose(text) -> str:
     return "".join(out)
 
 
+_NUMBER_LIST = re.compile(r"^[-+]?[\d./]+(?:\s+(?:\|\s+)?[-+]?[\d./]+)+$")
+
+
+def number_list(piece: str) -> str:
+    """``"-7/128 105/128 | -5/128 35/128"`` (numbers separated by blanks, groups by ``|``) as a list."""
+    groups = [g.split() for g in piece.split("|")]
+    return r"\ \mid\ ".join(r",\allowbreak\ ".join(number(x) for x in g) for g in groups)
+
+
 def math_piece(piece: str) -> str:
     """Math-mode LaTeX of a piece of pseudo-mathematics (relations split, SymPy sides via :func:`formula`)."""
+    if _NUMBER_LIST.match(piece.strip()):
+        return number_list(piece.strip())
     parts = re.split(r"(->|<=|>=|!=|==|<|>|=)", piece)
     out = []
     for k, part in enumerate(parts):

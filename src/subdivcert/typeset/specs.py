@@ -15,7 +15,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from . import math as M
-from .tables import Alg, Col, Table, cell, degenerate_cell, parse_root, render, root_cell, sig
+from .tables import Alg, Col, Table, cell, degenerate_cell, pad, parse_root, render, root_cell, sig
 
 P = r">{\raggedright\arraybackslash}p{%s}"
 
@@ -329,7 +329,7 @@ def _tt_ours(r: dict) -> str:
     v = r["ours_exact_or_enclosure"]
     if v.startswith("["):
         lo, hi = v.strip("[]").split(", ")
-        return rf"$[{lo},\ {hi}]$"
+        return rf"$[{lo},\allowbreak\ {hi}]$"
     return f"${M.rational(Fraction(v))}$"
 
 
@@ -340,7 +340,7 @@ DFH_TIGHTNESS_TABLE = Table(
     (Col("w", "$w$", align="l", cell=lambda r: "$w^*$" if r["w"] == "w*" else f"${M.rational(Fraction(r['w']))}$"),
      Col("quantity", "quantity", align="l", cell=lambda r: TIGHT_LABELS.get(r["quantity"], "$" + M.math_piece(r["quantity"]) + "$")),
      Col("published", "printed", "decimal", "r"), Col("ours_6dp", "ours, 6 decimals", "decimal", "r"),
-     Col("exact", "ours, exact or enclosure", align="l", cell=_tt_ours), Col("within_half_ulp", "agree", "bool", "c")),
+     Col("exact", "ours, exact or enclosure", align=P % "5.8cm", cell=_tt_ours), Col("within_half_ulp", "agree", "bool", "c")),
     fontsize=r"\footnotesize")
 
 
@@ -382,9 +382,9 @@ DFH_SEC5 = Table(
 
 
 def _h_lower(r: dict) -> str:
-    s = f"${M.decimal(r['lower_decimal'])}$"
+    s = f"${pad(r['lower_decimal'], 4)}$"
     if r["lower_extended_decimal"]:
-        s += rf" (${M.decimal(r['lower_extended_decimal'])}$ with $\ell={r['lower_extended_ell']}$)"
+        s += rf" (${pad(r['lower_extended_decimal'], 4)}$ with $\ell={r['lower_extended_ell']}$)"
     return s
 
 
@@ -394,10 +394,8 @@ DFH_HOLDER = Table(
     r"$\ell\le16$; in parentheses a longer $\ell$, certified float enclosure) and certified upper bound (spectral radius), "
     r"4 decimals, rounded toward the inside; exact where they meet.",
     (Col("n", "$n$", "int", "r"), Col("published_RH", "printed $R_H$", "decimal", "r"),
-     Col("lower", "certified lower bound", align="l", cell=_h_lower), Col("upper_decimal", "certified upper bound", "decimal", "r"),
-     Col("upper_closed_form", "exact value", "math", "l"),
-     Col("class", "class", align="c", cell=lambda r: f"$C^{{{int(float(r['lower_decimal']))}}}$" if r["lower_decimal"] else ""),
-     Col("status", "status", "status")))
+     Col("lower", "certified lower bound", align="l", cell=_h_lower), Col("upper_decimal", "certified upper bound", "pad:4", "r"),
+     Col("upper_closed_form", "exact value", "math", "l"), Col("status", "status", "status")))
 
 # ------------------------------------------------------------------ the named schemes
 SCHEME_NAMES = {"chaikin": "Chaikin"}

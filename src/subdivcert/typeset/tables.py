@@ -8,6 +8,7 @@ Each column has one *kind*, and so one number format for all its cells:
 ``tex``       trusted LaTeX (labels written in this package);
 ``int``       an integer, true minus sign; ``rational`` ``p/q``;
 ``decimal``   the CSV's digits, unchanged; ``sig:N``    rounded to N significant digits (display only);
+``pad:N``     the CSV's digits, zeros appended to N decimals (exact);
 ``sci:N``     scientific, N significant digits (estimates);
 ``formula``   SymPy's ``latex()``;         ``gamma``    ``C^{k}``;
 ``bool``      yes / no;                    ``status``   a ledger status, in sans serif.
@@ -97,6 +98,15 @@ def sig(s: str, n: int) -> str:
     return out
 
 
+def pad(s: str, decimals: int) -> str:
+    """``s`` with trailing zeros up to ``decimals`` decimals (exact: digits are only added, never rounded)."""
+    s = s.strip()
+    if not re.fullmatch(r"[-+]?\d+(\.\d*)?", s):
+        return M.decimal(s)
+    intpart, _, frac = s.partition(".")
+    return intpart + "." + frac.ljust(decimals, "0") if len(frac) < decimals else s
+
+
 def cell(kind: str, v) -> str:
     """One cell of a column of ``kind`` (see the module docstring)."""
     v = "" if v is None else str(v)
@@ -115,6 +125,8 @@ def cell(kind: str, v) -> str:
         return f"${M.rational(Fraction(v))}$"
     if base == "decimal":
         return f"${M.decimal(v)}$"
+    if base == "pad":
+        return f"${pad(v, int(arg))}$"
     if base == "sig":
         return f"${sig(v, int(arg))}$"
     if base == "sci":
