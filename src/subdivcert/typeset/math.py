@@ -329,7 +329,7 @@ def _math_run(s: str) -> str:
     return "".join(out).strip()
 
 
-def breakable_digits(num: str, every: int = 10, longer_than: int = 15) -> str:
+def breakable_digits(num: str, every: int = 10, longer_than: int = 24) -> str:
     """A long digit string with a (math-mode) break point after every ``every`` digits."""
     if len(num) <= longer_than:
         return num
