@@ -19,8 +19,9 @@ from __future__ import annotations
 from typing import Callable, Optional
 
 from . import clly, dfh, style
-from .sources import (CIRCLE_ANGLES, CURVE_LEVEL, IRREGULAR, PHI_LEVEL, VERY_IRREGULAR, _parse_rows, _tightness,  # noqa: F401
-                      certified_ranges, circle_polygon, tight_w, tight_w_estimate)
+from .sources import (CIRCLE_ANGLES, CLLY_FIG2, CLLY_FIG3_OMEGA, CLLY_TABLE3_OMEGA, CURVE_LEVEL, IRREGULAR,  # noqa: F401
+                      MOVED_BY, MOVED_INDEX, PHI_LEVEL, VERY_IRREGULAR, _parse_rows, _tightness, certified_ranges,
+                      circle_polygon, tight_w, tight_w_estimate)
 
 FORMATS = ("png", "svg", "pdf")
 
