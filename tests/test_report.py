@@ -169,3 +169,13 @@ def test_tex_text_escapes_specials():
         assert bad not in s
     assert r"\_" in s and r"\$" in s and r"\%" in s and r"\#" in s and r"\textbackslash{}" in s
     assert r"\ensuremath{\gamma}" in s
+
+
+def test_report_pdf_is_byte_identical_across_builds(tmp_path, capsys):
+    """Same inputs, same bytes: no date, trailer id or build path in the PDF (one pass each)."""
+    pdfs = []
+    for d in ("one", "two"):
+        pdf = tmp_path / d / "report.pdf"
+        assert report.main([str(pdf), "--generated", str(GENERATED), "--proofs", str(PROOFS), "--runs", "1"]) == 0
+        pdfs.append(pdf.read_bytes())
+    assert pdfs[0] == pdfs[1]
