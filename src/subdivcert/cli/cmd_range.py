@@ -2,7 +2,6 @@
 certified (the tension engine), each component with a whole-interval cover."""
 from __future__ import annotations
 
-import inspect
 import sys
 from fractions import Fraction
 
@@ -117,11 +116,10 @@ def run(args) -> int:
     kwargs = {"progress": (lambda m: print(m, file=sys.stderr, flush=True)) if args.progress else None}
     ex, close, abort = executor(args.jobs, args.dask)
     try:
-        if ex is not None:
-            if "executor" in inspect.signature(tension.certify_range).parameters:
-                kwargs["executor"] = ex
-            else:
-                print("subdivcert range: note: this tension engine runs serially (no executor parameter)", file=sys.stderr)
+        if pts is None:
+            # always the same split (tension.PIECES sub-windows), so the output does not depend on --jobs/--dask
+            kwargs["pieces"] = tension.PIECES
+            kwargs["executor"] = ex
         res = tension.certify_range(fam, args.gamma, ell, window, **kwargs)
     except BaseException:
         abort()

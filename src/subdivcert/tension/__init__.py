@@ -23,7 +23,7 @@ Modules, one concept each:
 from fractions import Fraction
 
 from ..laurent import to_fraction
-from .engine import HOTMAX, MAX_EVALS, certify_points, certify_range
+from .engine import HOTMAX, MAX_EVALS, PIECES, certify_points, certify_range, stitch
 from .executors import DaskExecutor, dask_executor, run_tasks
 from .problem import ClassPolys, Problem, class_polynomials
 from .results import HYPOTHESES, Component, End, ExactEndpoint, PointResult, RangeProgress, RangeResult
@@ -47,4 +47,4 @@ def family_bound(b0, b1, lo, hi, ell: int):
 
 __all__ = ["certify_range", "certify_points", "default_window", "family_bound", "run_tasks", "DaskExecutor", "dask_executor",
            "RangeResult", "RangeProgress", "Component", "End", "ExactEndpoint", "PointResult", "HYPOTHESES", "Problem", "ClassPolys",
-           "class_polynomials", "HOTMAX", "MAX_EVALS"]
+           "class_polynomials", "HOTMAX", "MAX_EVALS", "PIECES", "stitch"]

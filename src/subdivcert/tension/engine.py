@@ -437,8 +437,11 @@ def _short_between(a: Fraction, b: Fraction, x: Fraction) -> Fraction:
     return (lo + hi) / 2
 
 
+PIECES = 4  # sub-windows of a split run (``pieces=`` / ``executor=``): fixed, so the result does not depend on jobs
+
+
 def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[RangeProgress], None]] = None,
-                  exact_ends: bool = True, max_evals: int = MAX_EVALS) -> RangeResult:
+                  exact_ends: bool = True, max_evals: int = MAX_EVALS, executor=None, pieces: Optional[int] = None) -> RangeResult:
     """The set of t in ``window`` with ``(1+z)^(gamma+1) | a_t`` and ``N_l(b_gamma(t)) < 1``.
 
     Preconditions: ``family`` is a :class:`Family`, ``gamma >= 0``, ``ell >= 1``;
@@ -447,6 +450,13 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     :class:`RangeProgress` after every decided piece.  See the module docstring for what is
     proved.  Undecided pieces are listed in ``.undecided`` (kind ``unknown``); they are not
     claimed either way.
+
+    Split runs: with ``pieces=P`` or an ``executor`` (a ``concurrent.futures`` executor or
+    :class:`~subdivcert.tension.DaskExecutor`), the window is cut into ``P`` (default
+    :data:`PIECES`) equal sub-windows, each certified on its own (in parallel through the
+    executor), and the results are stitched: a component cut by an inner boundary on both sides
+    becomes one component.  The result depends on ``P`` only, never on the executor or the number
+    of workers (byte-identical certificates).
     """
     if not isinstance(family, Family):
         raise SchemeError("certify_range needs a one-parameter Family")
@@ -464,9 +474,60 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     wlo, whi = to_fraction(window[0]), to_fraction(window[1])
     if not wlo < whi:
         raise SchemeError("window must satisfy lo < hi")
+    if pieces is not None or executor is not None:
+        P = pieces or PIECES
+        cuts = [wlo + (whi - wlo) * k / P for k in range(P + 1)]
+        tasks = [((family.name, family.a0, family.a1, family.param), gamma, ell, (cuts[k], cuts[k + 1]), exact_ends, max_evals)
+                 for k in range(P)]
+        results = list(executor.map(_piece_task, tasks)) if executor is not None else [_piece_task(t) for t in tasks]
+        return stitch(results, frec, gamma, ell, (wlo, whi))
     eng = Engine(prob, (wlo, whi), max_evals, progress, exact_ends)
     eng.run(frec["name"], gamma)
     return eng.result(frec, gamma, ell)
+
+
+def _piece_task(args) -> RangeResult:
+    """Top-level (picklable) task of a split run: one sub-window."""
+    (name, a0, a1, param), gamma, ell, window, exact_ends, max_evals = args
+    return certify_range(Family(name, a0, a1, param), gamma, ell, window, exact_ends=exact_ends, max_evals=max_evals)
+
+
+def stitch(results: list[RangeResult], frec: dict, gamma: int, ell: int, window) -> RangeResult:
+    """One result from the results of consecutive sub-windows (see :func:`certify_range`).
+
+    A component whose upper end is a window cut at an inner boundary ``b`` and the next piece's
+    component whose lower end is a window cut at ``b`` are one component (their covers meet at
+    ``b``).  A window cut at an inner boundary without its partner is not an end: that component
+    is dropped and its span listed as undecided (never claimed)."""
+    wlo, whi = window
+    res = RangeResult(frec, gamma, ell, "interval", (wlo, whi))
+    comps: list[Component] = []
+    for r in results:
+        res.outside.extend(r.outside)
+        res.undecided.extend(r.undecided)
+        for k, v in r.stats.items():
+            res.stats[k] = res.stats.get(k, 0) + v
+        for c in r.components:
+            if comps and comps[-1].upper.type == "window" and c.lower.type == "window" \
+                    and comps[-1].upper.t_in == c.lower.t_in and comps[-1].upper.t_in not in (wlo, whi):
+                prev = comps.pop()
+                c = Component(prev.cover + c.cover, prev.lower, c.upper)
+            comps.append(c)
+    for c in comps:
+        inner = [e for e in (c.lower, c.upper) if e.type == "window" and e.t_in not in (wlo, whi)]
+        if inner:
+            res.undecided.append((c.cover[0][0], c.cover[-1][1]))
+        else:
+            res.components.append(c)
+    res.outside.sort(key=lambda o: o[0])
+    res.undecided.sort()
+    if res.undecided:
+        res.kind = "unknown"
+        res.reason = f"{len(res.undecided)} piece(s) not decided; nothing is claimed about the undecided pieces"
+    elif not res.components:
+        res.kind = "empty"
+        res.reason = "norm"
+    return res
 
 
 def certify_points(family, frec, gamma, ell, pts) -> RangeResult:
