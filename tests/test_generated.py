@@ -14,6 +14,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 GEN = ROOT / "generated"
+# A hang guard only, not a performance assertion: a full regeneration takes about 2 minutes on
+# the 2-core machine (make bench measures it); 5x that on a loaded machine is still no hang.
+HANG_GUARD_SECONDS = 3600
 
 
 def _tree(d: Path):
@@ -25,8 +28,12 @@ def test_regeneration_matches_committed(tmp_path):
     if not (GEN / "MANIFEST.json").exists():
         pytest.fail("generated/ is missing: run `make reproduce-tables` and commit it")
     out = tmp_path / "gen"
-    r = subprocess.run([sys.executable, "-m", "subdivcert", "reproduce", "--out", str(out), "--jobs", "2"],
-                       cwd=ROOT, capture_output=True, text=True, timeout=1800)
+    try:
+        r = subprocess.run([sys.executable, "-m", "subdivcert", "reproduce", "--out", str(out), "--jobs", "2"],
+                           cwd=ROOT, capture_output=True, text=True, timeout=HANG_GUARD_SECONDS)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"hang guard: reproduce did not finish in {HANG_GUARD_SECONDS} s (expected about 2 min); "
+                    "its workers end with it (subdivcert.workers)", pytrace=False)
     assert r.returncode == 0, r.stderr[-2000:]
     assert_same_tree(GEN, out)
 

@@ -235,6 +235,24 @@ def norm_enclosure(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMI
     return Enclosure(_round_dyadic(max(lo, Fraction(0)), up=False), _round_dyadic(hi, up=True), jmax)
 
 
+def norm_enclosure_split(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Enclosure:
+    """Certified ``[lo, hi]`` containing ``N_l(b)`` from the split product (:mod:`subdivcert.splitprod`):
+    exact FLINT partial products and one float64 matrix product with a proved bound.  The tight
+    fast tier where the float64 recursion is too wide (CLLY S_20, gamma = 9: width ~1e-13
+    instead of 8e-3)."""
+    from . import splitprod
+
+    _check_memory(b, ell, False, memory_limit)
+    D, ints = b.integer_form()
+    zero = [0] * len(ints)
+    Dm, E = splitprod.taylor_split(ints, zero, D, ell, Fraction(0))
+    lo, hi = splitprod.class_sums_bounds(Dm, E, iterated_offset(b, ell), ell)
+    j = int(np.argmax(hi))
+    slack = UNDERFLOW_SLACK * len(Dm)
+    return Enclosure(_round_dyadic(max(Fraction(float(lo.max())) - slack, Fraction(0)), up=False),
+                     _round_dyadic(Fraction(float(hi.max())) + slack, up=True), j)
+
+
 def _round_dyadic(x: Fraction, up: bool, bits: int = 64) -> Fraction:
     """Round ``x >= 0`` outward to a dyadic rational with about ``bits`` significant bits
     (keeps certified bounds small; rounding up/down preserves the enclosure)."""
@@ -314,7 +332,7 @@ def norm_certified_less_than_one(b: Laurent, ell: int) -> tuple[bool, Fraction, 
     (value is N_l exactly) or ``"enclosure"`` (value is the proved upper bound
     when deciding True, the proved lower bound when deciding False).
     """
-    for tier in (norm_enclosure, norm_enclosure_fixed):
+    for tier in (norm_enclosure, norm_enclosure_split):
         enc = tier(b, ell)
         dec = enc.less_than_one()
         if dec is True:

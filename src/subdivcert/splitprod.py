@@ -89,14 +89,16 @@ def _to_float(polys: Sequence, length: int, log_scale_inv: float, inv: float) ->
 
 
 def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre: Fraction,
-                 sigma: Optional[Fraction] = None, g_levels: int = G_SPLIT):
+                 sigma: Optional[Fraction] = None, g_levels: int = G_SPLIT, compact_error: bool = False):
     """Float Taylor coefficients of ``b(centre + sigma x)^[ell]`` with a proved error bound.
 
     ``b(t) = (B0 + t B1) / D`` (integer coefficient lists of equal length, lowest
     exponent first).  ``sigma = None``: the univariate product at ``t = centre``.
     Returns ``(Dm, E)``, arrays of shape ``(n, deg + 1)`` with
     ``n = (len(B0) - 1)(2^ell - 1) + 1`` and ``deg = ell`` (0 without sigma):
-    ``|Dm - D_exact| <= E`` entrywise (see the module docstring).
+    ``|Dm - D_exact| <= E`` entrywise (see the module docstring).  With ``compact_error`` (and
+    ``sigma``), ``E`` has one row per block of ``K = 2^l0`` consecutive rows of ``Dm`` (the bound
+    is constant on a block) and ``(Dm, E, K)`` is returned.
     """
     m = len(B0)
     assert m == len(B1) and m >= 1 and ell >= 1
@@ -156,7 +158,8 @@ def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre:
         else:
             outA[:, b:b + kF] += np.abs(T) @ Aabs
     Dm = out.transpose(1, 2, 0).reshape(nQ * K, deg + 1)[:nz]
-    Am = outA.reshape(nQ * K, 1)[:nz] if univariate else np.repeat(outA, K, axis=0)[:nz]
+    compact = compact_error and not univariate
+    Am = outA.reshape(nQ * K, 1)[:nz] if univariate else (outA if compact else np.repeat(outA, K, axis=0)[:nz])
     if not (np.all(np.isfinite(Dm)) and np.all(np.isfinite(Am))):
         raise OverflowError("float overflow in the split product")
     N = qF * kG
@@ -166,7 +169,7 @@ def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre:
     # underflow: a conversion or product below 2^-1022 is off by < 2^-1074 (times the other factor)
     slack = float(N) * 2.0 ** -1070 * (1.0 + Fmax + Gmax + Fmax * Gmax)
     E = Am * (cf / (1 - float(gN)) * (1 + 2.0 ** -48)) + slack
-    return Dm, E
+    return (Dm, E, K) if compact else (Dm, E)
 
 
 def class_sums_bounds(Dm: np.ndarray, E: np.ndarray, e: int, ell: int):

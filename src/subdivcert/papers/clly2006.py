@@ -230,7 +230,12 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
     tasks = table4_tasks(Ls)
     ctx.progress(f"[clly2006] Table 4: {len(tasks)} (L, gamma) ranges at l = {ELL}")
     dd_Ls = [L for L in Ls if L % 2 == 0]
-    results = ctx.map(_row_task, tasks)
+    # the largest rows first, so that parallel workers finish together (results are put back in order)
+    order = sorted(range(len(tasks)), key=lambda i: (-tasks[i][0], i))
+    done = ctx.map(_row_task, [tasks[i] for i in order])
+    results = [None] * len(tasks)
+    for i, r in zip(order, done):
+        results[i] = r
     dd = {r[0]: r for r in ctx.map(_dd_task, dd_Ls)}
     t4_seconds = time.perf_counter() - t_start
     ctx.progress(f"[clly2006] Table 4 done in {t4_seconds:.1f} s")

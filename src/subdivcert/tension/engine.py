@@ -205,7 +205,7 @@ class Engine:
         Sb = self.floats(bound)
         if window_end and float(Sb.max()) < 1:
             return {"kind": "window", "t_in": bound}
-        a, b = self._illinois(m, bound, 10)
+        a, b = self._illinois(m, bound, 8)
         return self._exact_phase(a, b, direction)
 
     def _illinois(self, a: Fraction, b: Fraction, halvings: int) -> tuple[Fraction, Fraction]:
@@ -242,7 +242,7 @@ class Engine:
             Sb = self.floats(b)
             Sa = self.floats(a)
             top = float(Sb.max())
-            cand = [int(j) for j in np.argsort(-Sb, kind="stable")[:8] if Sb[j] >= min(1.0, top) - 0.05]
+            cand = [int(j) for j in np.argsort(-Sb, kind="stable")[:4 + 2 * attempt] if Sb[j] >= min(1.0, top) - 0.05]
             for j in np.argsort(-Sa, kind="stable")[:2]:
                 if int(j) not in cand:
                     cand.append(int(j))
@@ -371,11 +371,12 @@ class Engine:
         """Rigorous per-class upper bounds on ``[x, y]``: the inherited (parent) bounds or the cheap
         non-re-centred filter, then the re-centred bound for the classes still not below 1 (all of
         them at once when there are many).  Which is used is a speed choice; all are rigorous."""
-        up = inherited.copy() if inherited is not None else store.upper_fast(x, y)
+        up = store.upper_fast(x, y)
+        if inherited is not None:
+            up = np.minimum(up, inherited)
         warm = [int(j) for j in np.nonzero(up >= 1)[0]]
-        if len(warm) > WARMMAX:
-            full, _ = store.bounds(x, y)
-            return np.minimum(up, full)
+        if len(warm) > WARMMAX:  # hopeless for this entry (more hot classes than HOTMAX): split it
+            return up
         for j, v in store.upper_classes(warm, x, y).items():
             up[j] = min(up[j], v)
         return up

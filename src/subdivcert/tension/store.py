@@ -31,9 +31,11 @@ U = norms.U
 
 
 class TaylorStore:
-    def __init__(self, prob: Problem, m0: Fraction, sigma: Fraction, D: np.ndarray, E0: np.ndarray):
+    def __init__(self, prob: Problem, m0: Fraction, sigma: Fraction, D: np.ndarray, E0: np.ndarray, block: int = 1):
+        """``E0`` is the error bound of ``D`` entrywise, or with ``block = K`` one row per K
+        consecutive rows of ``D`` (row ``i`` of the error is ``E0[i // K]``)."""
         self.prob, self.m0, self.sigma = prob, m0, sigma
-        self.D, self.E0 = D, E0
+        self.D, self._E0c, self.block = D, E0, block
         n = D.shape[0]
         self.g = float(norms._gamma(64)) * 2
         self._B = None
@@ -46,6 +48,24 @@ class TaylorStore:
         # underflow cover for the re-centring (terms dropped below 1e-250 relative): 1e-240 sum |D|,
         # with sum |D| <= n (l+1) max |D|
         self.slack_rel = 1e-240 * (float(np.abs(self.D).max()) * D.size + 1)
+
+    @property
+    def E0(self) -> np.ndarray:
+        """The entrywise error bound (expanded from its block form on first use)."""
+        if self.block == 1:
+            return self._E0c
+        if getattr(self, "_E0", None) is None:
+            self._E0 = np.repeat(self._E0c, self.block, axis=0)[:self.D.shape[0]]
+        return self._E0
+
+    def E0_rows(self, idx) -> np.ndarray:
+        return self._E0c[idx // self.block] if self.block > 1 else self._E0c[idx]
+
+    def E0_dot(self, v: np.ndarray) -> np.ndarray:
+        """``E0 @ v`` without expanding the block form."""
+        if self.block == 1:
+            return self._E0c @ v
+        return np.repeat(self._E0c @ v, self.block)[:self.D.shape[0]]
 
     @property
     def B(self) -> np.ndarray:
@@ -140,7 +160,7 @@ class TaylorStore:
                       for i in range(l + 1)])
         gl = float(norms._gamma(l + 2)) * (1 + 2.0 ** -40)
         val = np.abs(self.D @ p)
-        rest = self.absD @ (gl * q + w) + self.E0 @ (q + w)
+        rest = self.absD @ (gl * q + w) + self.E0_dot(q + w)
         upn = (val + rest) * (1 + 2.0 ** -45)
         return self._class_sum(upn) * (1 + 2.0 ** -40) / (1 - self.gK) + self.slack + self.slack_rel
 
@@ -159,7 +179,8 @@ class TaylorStore:
         l = self.prob.ell
         rv = np.array([max(rho ** k, 1e-250) if rho > 0 else (1.0 if k == 0 else 0.0) for k in range(l + 1)]) * (1 + 2.0 ** -45)
         aT = np.abs(T)
-        err = (self.B[idx] @ (aT @ rv * (1 + 2.0 ** -45))) * ((1 + self.g) * (1 + 2.0 ** -45))
+        Brows = self.absD[idx] * self.g + self.E0_rows(idx)
+        err = (Brows @ (aT @ rv * (1 + 2.0 ** -45))) * ((1 + self.g) * (1 + 2.0 ** -45))
         upn = np.abs(d_) @ rv + err
         K = max(len(r) for r in rows)
         gK = float(norms._gamma(K + 1))
@@ -225,8 +246,8 @@ def float_store(prob: Problem, m0: Fraction, sigma: Fraction) -> TaylorStore:
 
 def split_store(prob: Problem, m0: Fraction, sigma: Fraction) -> TaylorStore:
     """The store from the split product (:func:`subdivcert.splitprod.taylor_split`)."""
-    D, E = splitprod.taylor_split(prob.B0, prob.B1, prob.D, prob.ell, m0, sigma)
-    return TaylorStore(prob, m0, sigma, D, E)
+    D, E, K = splitprod.taylor_split(prob.B0, prob.B1, prob.D, prob.ell, m0, sigma, compact_error=True)
+    return TaylorStore(prob, m0, sigma, D, E, block=K)
 
 
 def build_store(prob: Problem, lo: Fraction, hi: Fraction) -> TaylorStore:
