@@ -1,8 +1,9 @@
 """N_l: exact anchors, laws (hypothesis), and the certified fast path."""
 from fractions import Fraction as F
+from fractions import Fraction
 
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from subdivcert import families as fam
 from subdivcert import norms
@@ -86,3 +87,32 @@ def test_memory_refusal():
 def test_fixed_point_enclosure_contains_exact(b, l, prec):
     enc = norms.norm_enclosure_fixed(b, l, prec)
     assert enc.lo <= norms.norm_exact(b, l) <= enc.hi
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.integers(2, 12), st.fractions(min_value=-1, max_value=1, max_denominator=997), st.integers(0, 3), st.integers(9, 10))
+def test_norm_exact_by_classes_equals_the_full_product(L, t, gamma, ell):
+    """norms.norm_exact_by_classes (split enclosure picks the candidate classes, exact class sums
+    decide) == the maximum over the full exact FLINT product, on CLLY schemes at random omega."""
+    from subdivcert.families import clly
+
+    fam = clly(L)
+    if fam.factor_order() < gamma + 1:
+        return
+    b = fam.at(t).difference(gamma)
+    Dl, C, e = norms.iterated_integer_coeffs(b, ell)
+    full = Fraction(max(norms._class_sums_int(C, e, ell)), Dl)
+    assert norms.norm_exact_by_classes(b, ell) == full
+
+
+def test_split_enclosure_contains_the_exact_norm():
+    """norms.norm_enclosure_split on CLLY S_20, gamma = 9 at omega = 3/10^7 (Table 4's printed range):
+    contains the exact N_13 and is far narrower than the float64 tier (issue 11 target 5: <= 1e-9)."""
+    from subdivcert.families import clly
+
+    b = clly(20).at(Fraction(3, 10 ** 7)).difference(9)
+    v = norms.norm_exact(b, 13)
+    enc = norms.norm_enclosure_split(b, 13)
+    assert enc.lo <= v <= enc.hi and enc.hi - enc.lo <= Fraction(1, 10 ** 9)
+    wide = norms.norm_enclosure(b, 13)
+    assert wide.hi - wide.lo > 1000 * (enc.hi - enc.lo)

@@ -45,7 +45,7 @@ import flint
 import numpy as np
 
 U = Fraction(1, 2 ** 53)
-G_SPLIT = 5  # levels in the second factor G (a speed/precision choice only)
+G_SPLIT = 6  # levels in the second factor G (a speed/precision choice only)
 
 
 def _gamma(n: int) -> Fraction:
@@ -170,6 +170,30 @@ def taylor_split(B0: Sequence[int], B1: Sequence[int], D: int, ell: int, centre:
     slack = float(N) * 2.0 ** -1070 * (1.0 + Fmax + Gmax + Fmax * Gmax)
     E = Am * (cf / (1 - float(gN)) * (1 + 2.0 ** -48)) + slack
     return (Dm, E, K) if compact else (Dm, E)
+
+
+def float_product(bf: np.ndarray, ell: int, g_levels: int = G_SPLIT) -> np.ndarray:
+    """An *estimate* (no bound): float coefficients of ``b^[l]`` by the same split, both factors in
+    float64 (``norms.iterated_float``) and one matrix product; several times faster than the plain
+    recursion for long products.  For search guidance only."""
+    from .norms import iterated_float
+
+    m = len(bf)
+    l1 = min(g_levels, ell // 2)
+    l0 = ell - l1
+    K = 1 << l0
+    F = iterated_float(bf, l0)
+    G = iterated_float(bf, l1)
+    nF = len(F)
+    qF = -(-nF // K)
+    nG = len(G)
+    Fpad = np.zeros(qF * K)
+    Fpad[:nF] = F
+    A = Fpad.reshape(qF, K)
+    T = np.zeros((qF + nG - 1, qF))
+    for s_ in range(qF):
+        T[s_:s_ + nG, s_] = G
+    return (T @ A).reshape(-1)[:(m - 1) * ((1 << ell) - 1) + 1]
 
 
 def class_sums_bounds(Dm: np.ndarray, E: np.ndarray, e: int, ell: int):

@@ -17,7 +17,7 @@ from typing import Optional
 import flint
 import numpy as np
 
-from .. import norms
+from .. import norms, splitprod
 from ..laurent import Laurent
 from ..schemes import SchemeError
 
@@ -64,7 +64,8 @@ class Problem:
         v = self._float_cache.get(t)
         if v is None:
             bf = np.array([float(a + t * b) for a, b in zip(self.f0, self.f1)])
-            v = norms.class_sums_float(norms.iterated_float(bf, self.ell), self.e, self.ell)
+            c = splitprod.float_product(bf, self.ell) if self.ell >= 8 else norms.iterated_float(bf, self.ell)
+            v = norms.class_sums_float(c, self.e, self.ell)
             if len(self._float_cache) > 4096:
                 self._float_cache.clear()
             self._float_cache[t] = v
