@@ -190,8 +190,11 @@ def exact_end(prob: Problem, hot: list[int], signs: dict[int, list[int]], jd: in
     if any(s is None for s in fs):
         return None, f"a coefficient of class {jd} changes sign on the bracket (kink of the norm)"
     Pd = cpd.combination(fs)
-    if Pd.degree() < 1 or not (rat_poly_int(Pd, cpd.den, Fraction(1)) % f).is_zero():
+    R = rat_poly_int(Pd, cpd.den, Fraction(1))
+    if Pd.degree() < 1 or not (R % f).is_zero():
         return None, f"the root's factor does not divide P_{jd} - 1 with the signs on the bracket"
+    if not no_root_in(R // f, a, b):  # the checker's Sturm count needs exactly one root of P_jd - 1 there
+        return None, f"P_{jd} - 1 has another root (or a multiple root) in the bracket"
     classes = [jd]
     for j in hot:
         if j == jd:
