@@ -118,3 +118,29 @@ def test_dd6_upper_closed_form():
     assert r.upper.lam_exact == Fraction(9, 16) and r.upper.closed_form == "2 - log2(9/16)"
     assert r.lower.value <= Fraction(28300, 10000) < r.upper.value <= Fraction(28301, 10000)
     assert r.exact == "2 - log2(9/16)"  # exact, via the invariant polytope (~25 s)
+
+
+D4_STANDIN = "2131/3120,3691/3120,989/3120,-571/3120"  # a rational stand-in for Daubechies' D4 mask (issue 10)
+
+
+def test_rational_non_dyadic_eigenvalue_is_exact():
+    """Issue 10: the transition matrix of the D4 stand-in has the characteristic polynomial
+    x (3120 x - 2131) (2 x - 1) (exact, FLINT).  The eigenvalue 2131/3120 is rational but not dyadic;
+    it must be recognised exactly (python-flint's fmpq -> arb conversion made it a ~5e-16 ball that
+    never fits inside the root's narrower ball, so the exact value was lost)."""
+    from subdivcert.schemes import Scheme
+    s = Scheme.from_mask([Fraction(x) for x in D4_STANDIN.split(",")], 0, name="d4-standin")
+    r = holder_bounds(s, ell_max=8)
+    assert [int(c) for c in r.upper.charpoly] == [0, 2131, -7382, 6240]  # = x (3120x - 2131)(2x - 1)
+    assert r.upper.lam_exact == Fraction(2131, 3120)
+    assert r.exact is not None and r.lower.value <= r.upper.value
+    # alpha = -log2(2131/3120) = 0.55006...: both certified ends bracket it
+    assert r.lower.value <= -math.log2(2131 / 3120) <= r.upper.value
+
+
+def test_rational_root_in_non_dyadic():
+    import flint
+    cp = flint.fmpz_poly([0, 2131, -7382, 6240])
+    roots = [r for r, _ in cp.complex_roots()]
+    found = sorted(holder._rational_root_in(cp, r) for r in roots)
+    assert found == [0, Fraction(1, 2), Fraction(2131, 3120)]

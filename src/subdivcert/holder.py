@@ -499,15 +499,23 @@ def _certify_word(tr: Transition, w: tuple, inj_level: int) -> Optional[UpperBou
 
 
 def _rational_root_in(cp: "flint.fmpz_poly", r) -> Optional[Fraction]:
-    """The rational root of ``cp`` inside the (isolating) ball ``r``, if there is one (exact: linear factors)."""
+    """The rational root of ``cp`` inside the (isolating) ball ``r``, if there is one (exact: linear factors).
+
+    Exact: every rational root ``q`` of ``cp`` is the root of a linear factor; ``q`` is compared with the
+    ball's exact dyadic end points (:func:`arb_interval`) in rational arithmetic.  The ball isolates one
+    root of ``cp`` (``fmpz_poly.complex_roots``), so a root ``q`` inside it is that root.  (Converting
+    ``q`` to an arb ball instead fails for every non-dyadic ``q``: its ~1e-16 wide ball never fits inside
+    the root's narrower one.)
+    """
     if not r.imag.is_zero():
         return None
+    lo, hi = arb_interval(r.real)
     _c, facs = cp.factor()
     for f, _e in facs:
         if f.degree() == 1:
             c = f.coeffs()
             root = Fraction(-int(c[0]), int(c[1]))
-            if r.real.contains(flint.fmpq(root.numerator, root.denominator)):
+            if lo <= root <= hi:
                 return root
     return None
 
