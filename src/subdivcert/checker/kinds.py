@@ -541,4 +541,9 @@ def check_empty(obj, out):
     out.claim = f"{nm}: N_{ell}(b_{gamma}({prm})) >= 1 for every {prm} in [{window[0]}, {window[1]}]"
 
 
-KINDS = {"norm": check_norm, "smoothness": check_smoothness, "point": check_point, "range": check_range, "empty": check_empty}
+from .polytope import check_polytope  # noqa: E402  (regularity kinds, one module each)
+from .spectral import check_spectral  # noqa: E402
+from .holderexact import check_holder  # noqa: E402
+
+KINDS = {"norm": check_norm, "smoothness": check_smoothness, "point": check_point, "range": check_range, "empty": check_empty,
+         "polytope": check_polytope, "spectral": check_spectral, "holder": check_holder}

@@ -287,3 +287,27 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
     if exact is None and ub is not None and lb is not lb_norm and lb_norm is not None:
         exact = _exact_form(lb_norm, ub)
     return HolderResult(scheme, lb, ub, reason, exact, pstatus, preason, _statements(lb, ub, exact), lb_norm)
+
+
+def certificates(res: HolderResult) -> dict:
+    """The checkable certificates of a result: ``{"polytope": ..., "spectral": ..., "holder": ...}`` (the ones that exist).
+
+    ``holder`` (both sides, kind ``holder`` of docs/certificates.md) needs a polytope lower bound and a
+    spectral upper bound; its ``exact`` field is the closed form the checker must re-derive (or None).
+    """
+    from ..certificates import FORMAT, scheme_record
+
+    out = {}
+    s = res.scheme
+    if res.lower is not None and res.lower.polytope is not None:
+        out["polytope"] = res.lower.polytope.record()
+    if res.upper is not None and (res.upper.boundary or res.upper.eigen is not None) and res.upper.smooth_ell is not None:
+        out["spectral"] = res.upper.certificate(s)
+    if "polytope" in out and "spectral" in out:
+        exact = res.exact if (res.exact is not None and (res.upper.boundary or res.upper.lam_exact is not None)) else None
+        out["holder"] = {"format": FORMAT, "kind": "holder", "scheme": scheme_record(s),
+                         "claim": (f"{s.name}: alpha = {exact}" if exact else f"{s.name}: {res.lower.value} <= alpha <= {res.upper.value}"),
+                         "hypotheses": out["polytope"]["hypotheses"] + out["spectral"]["hypotheses"],
+                         "exact": exact, "lower": {k: v for k, v in out["polytope"].items() if k not in ("format", "kind", "claim", "hypotheses")},
+                         "upper": {k: v for k, v in out["spectral"].items() if k not in ("format", "kind", "claim", "hypotheses")}}
+    return out
