@@ -184,14 +184,22 @@ def _search(Tf, rho: float, starts: list, max_vertices: int, forced: dict):
         V.append(v)
         parents.append(("start", s))
     i = 0
+    Vn = []  # unit vectors of the vertices (for the column pre-selection)
+    start = None  # d independent vertices: a feasible start basis for every LP (no phase 1)
     while i < len(V):
+        if start is None and len(V) >= len(V[0]):
+            b = _choose_basis(np.array(V).T)
+            start = b if len(b) == len(V[0]) else None
         x = V[i]
+        while len(Vn) < len(V):
+            v = V[len(Vn)]
+            Vn.append(v / max(np.linalg.norm(v), 1e-300))
         for e, Tm in enumerate(Tf):
             y = Tm @ x / rho
             if (i, e) in forced:
                 g = None
             else:
-                g = lp.gauge(np.array(V).T, y)
+                g = _gauge_subset(V, Vn, y, start)
             if g is None or g[0] > 1 + ACCEPT:
                 if float(np.abs(y).max()) > GROWTH:
                     return V, parents, wit, "candidate not dominant"
@@ -204,6 +212,13 @@ def _search(Tf, rho: float, starts: list, max_vertices: int, forced: dict):
                 wit[(i, e)] = ("lp", g[1], g[2])
         i += 1
     return V, parents, wit, None
+
+
+def _gauge_subset(V, Vn, y, start=None):
+    """Float gauge of ``y`` over all vertices, phase 1 skipped with the ``start`` basis (a speed-up only).
+    (A pre-selection of aligned columns was tried and dropped: about half of the images are new vertices,
+    for which the full LP is needed anyway.)"""
+    return lp.gauge(np.array(V).T, y, start=start)
 
 
 def _choose_basis(Vf: np.ndarray) -> list[int]:
@@ -234,16 +249,29 @@ def _inv_norm1(VB: list[list[Fraction]]) -> Optional[Fraction]:
 
 
 def _apply(T, v, rho) -> list[Fraction]:
-    return [sum((T[i][j] * v[j] for j in range(len(v)) if T[i][j]), Fraction(0)) / rho for i in range(len(v))]
+    """``T v / rho`` exactly (python-flint arithmetic, Fractions out)."""
+    n = len(v)
+    Tm = T if isinstance(T, flint.fmpq_mat) else flint.fmpq_mat(n, n, [to_fmpq(x) for row in T for x in row])
+    y = Tm * flint.fmpq_mat(n, 1, [to_fmpq(x) for x in v])
+    r = to_fmpq(rho)
+    return [to_fraction(y[i, 0] / r) for i in range(n)]
 
 
 def _check_witness(y, V, cs, K) -> bool:
-    r = list(y)
+    """``sum |c_j| + K ||y - sum c_j V_j||_1 <= 1`` exactly (python-flint fmpq arithmetic)."""
+    r = [to_fmpq(x) for x in y]
+    tot = flint.fmpq(0)
     for j, c in cs:
+        cq = to_fmpq(c)
+        tot += abs(cq)
         vj = V[j]
         for t in range(len(r)):
-            r[t] -= c * vj[t]
-    return sum(abs(c) for _, c in cs) + K * sum(abs(x) for x in r) <= 1
+            if vj[t]:
+                r[t] -= cq * to_fmpq(vj[t])
+    res = flint.fmpq(0)
+    for x in r:
+        res += abs(x)
+    return tot + to_fmpq(K) * res <= 1
 
 
 def _exact_solve(y, V, basis) -> Optional[list]:
@@ -261,6 +289,12 @@ def _exact_solve(y, V, basis) -> Optional[list]:
     At = A.transpose()
     sol = (At * A).solve(At * flint.fmpq_mat(d, 1, [to_fmpq(x) for x in y]))
     return [(j, to_fraction(sol[t, 0])) for t, j in enumerate(cols) if sol[t, 0] != 0]
+
+
+def round_dyadic_abs(x: Fraction, bits: int) -> Fraction:
+    """``x`` rounded to the nearest multiple of ``2^-bits`` (exact; any rounding is fine: the residual is checked)."""
+    y = x * (1 << bits)
+    return Fraction((2 * y.numerator + y.denominator) // (2 * y.denominator), 1 << bits)
 
 
 def _rationalise(v: np.ndarray, bits: int = 40) -> tuple:
@@ -358,17 +392,20 @@ def _run_mode(rs, Tq, Tf, top, md, exact_rho, r0, max_vertices, stats) -> Polyto
         Vf = np.array(V).T
         if np.linalg.matrix_rank(Vf) < d:
             return PolytopeResult("unknown", "the vertices do not span R^d (a common invariant subspace: not reduced)", None, r0, tuple(top), len(V), stats)
-        # exact vertices
+        # exact vertices: the exact image of the parent (exact mode), or that image at the search radius
+        # rounded to 2^-60 (relaxed mode: short rationals, residual ~1e-18)
         Vq: list = []
         start_exact = {s: ex for s, (_f, ex) in enumerate(starts)}
+        rho_sq = Fraction(rho_s)
         for j, par in enumerate(parents):
             if par[0] == "start":
-                Vq.append(start_exact[par[1]] if md == "exact" else _rationalise(V[j]))
+                Vq.append(start_exact[par[1]] if md == "exact" else _rationalise(V[j], 60))
             elif md == "exact":
                 i, e = par
                 Vq.append(tuple(_apply(Tq[e], Vq[i], rho)))
             else:
-                Vq.append(_rationalise(V[j]))
+                i, e = par
+                Vq.append(tuple(round_dyadic_abs(x, 60) for x in _apply(Tq[e], Vq[i], rho_sq)))
         basis = _choose_basis(Vf)
         K = _inv_norm1([Vq[j] for j in basis]) if len(basis) == d else None
         if K is None:
@@ -389,9 +426,14 @@ def _run_mode(rs, Tq, Tf, top, md, exact_rho, r0, max_vertices, stats) -> Polyto
                     continue
                 if kind == "lp":
                     ex = _exact_solve(y, Vq, lpb)
-                    if ex is not None and _check_witness(y, Vq, ex, Fraction(0)):
-                        witnesses.append((i, e, tuple(ex)))
-                        continue
+                    if ex is not None:
+                        if _check_witness(y, Vq, ex, Fraction(0)):  # exact coefficients, r = 0
+                            witnesses.append((i, e, tuple(ex)))
+                            continue
+                        short = [(j, round_dyadic_abs(x, 60)) for j, x in ex]  # shorter rationals, residual bound
+                        if _check_witness(y, Vq, short, K):
+                            witnesses.append((i, e, tuple(short)))
+                            continue
                 bad.append((i, e))
         if not bad:
             cert = PolytopeCertificate(rs.scheme, rs.k, rho, md, tuple(tuple(v) for v in Vq), tuple(basis), tuple(witnesses), tuple(top))
