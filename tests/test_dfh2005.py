@@ -157,11 +157,11 @@ def test_2n_point_properties(n):
         assert hb.exact == "2" and hb.lower.value == hb.upper.value == 2
     elif n == 2:  # exact: 2 - log2(9/16) = 2.83007 > 2.67 (`improved`); norms alone with l <= 16: 2.6357 < 2.67
         assert hb.exact == "2 - log2(9/16)" and r["lb16"].value < pub < hb.lower.value
-    else:  # with l <= 16 the printed value is inside our certified interval; ours asserted
-        assert hb.lower.value < pub < hb.upper.value
+    else:  # n = 3: the invariant polytope (subdivcert.regularity) brackets alpha = 3.5772329... within 3e-7, above the
+        # printed lower bound 3.51 (`improved`); norms alone (l <= 16) give 3.4944 < 3.51
+        assert pub < hb.lower.value < hb.upper.value < hb.lower.value + Fraction(1, 10 ** 6)
+        assert hb.lower.method == "polytope" and r["lb16"].value < pub
         assert hb.upper.value < hb.lower.gamma + 1  # the class is exactly C^gamma
-    if n == 3:  # the extended bound (l = 19) reaches the printed 3.51 to its 2 decimals (tolerance 0.005)
-        assert r["ext"].ell == 19 and r["ext"].value >= pub - Fraction(1, 200)
 
 
 def test_checker_reproves_small_certificates():

@@ -538,7 +538,7 @@ def cmd_holder(args) -> int:
     except ImportError as e:
         print(f"subdivcert holder: the Hölder module (subdivcert.holder) is not available in this build: {e}", file=sys.stderr)
         return EXIT_FAIL
-    res = holder_bounds(s)
+    res = _holder_run(s, args)  # regularity options: a separate block (issue 10), see _holder_run
     rec = _plain(res)
     get = (lambda k: rec.get(k)) if isinstance(rec, dict) else (lambda k: None)
     out = {"schema": SCHEMA_HOLDER, "scheme": scheme_record(s), "param": _param_str(args),
@@ -547,11 +547,41 @@ def cmd_holder(args) -> int:
         _out(out)
         return EXIT_OK
     print(f"Hölder regularity of {s.name}:")
-    dec = lambda x: "unknown" if x is None else f"{x} = {fmt_decimal(Fraction(x), 8)}"
-    print(f"  lower bound  {dec(out['lower'])}  (certified, from norms)")
-    print(f"  upper bound  {dec(out['upper'])}  (certified, from spectral radii)")
-    print(f"  exact        {out['exact'] if out['exact'] is not None else 'not determined (bounds do not meet)'}")
+    _holder_text(res, out)
     return EXIT_OK
+
+
+# ---- holder: regularity engine options (issue 10; kept apart for the cli/ split)
+def _holder_run(s, args):
+    from .regularity.holder import certificates, holder_bounds as _hb
+
+    mv = getattr(args, "max_vertices", None)
+    if mv is not None and mv < 1:
+        raise UsageError(f"--max-vertices must be >= 1 (got {mv})")
+    res = _hb(s, max_vertices=mv)
+    cdir = getattr(args, "certificates", None)
+    if cdir:
+        from pathlib import Path
+        from .certificates import atomic_write_text
+
+        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", s.name)
+        for kind, rec in certificates(res).items():
+            atomic_write_text(Path(cdir) / f"{stem}_{kind}.json", json_text(rec))
+    return res
+
+
+def _holder_text(res, out) -> None:
+    lo, up = res.lower, res.upper
+    dec = lambda x, r: "unknown" if x is None else f"{x} = {fmt_decimal(Fraction(x), 10, r)}"
+    how = "" if lo is None else (f"invariant polytope ({lo.polytope.mode}, rho = {lo.polytope.rho}, {len(lo.polytope.vertices)} vertices)"
+                                if lo.method == "polytope" else f"norm N_{lo.ell}(b_{lo.gamma})")
+    print(f"  lower bound  {dec(out['lower'], 'down')}  (certified, {how})")
+    print(f"  upper bound  {dec(out['upper'], 'up')}  (certified, " + (f"eigenvalue of T_{''.join(map(str, up.word))} at gamma = {up.gamma})" if up else f"{res.upper_reason})"))
+    print(f"  exact        {out['exact'] if out['exact'] is not None else 'not determined (bounds do not meet)'}")
+    if res.polytope_status != "closed":
+        print(f"  polytope     {res.polytope_status}: {res.polytope_reason}")
+    for st in res.statements:
+        print(f"  {st}")
 
 
 # --------------------------------------------------------------- reproduce
@@ -633,7 +663,8 @@ EPILOGS = {
               "Prints the set of parameters in the window where N_ell(b_gamma) < 1, each component with\n"
               "a whole-interval cover and certified (or exact) endpoints.  Exit 2 if the window holds\n"
               "no admissible point."),
-    "holder": "examples:\n  subdivcert holder dfh\n  subdivcert holder dfh2n:3 --json",
+    "holder": ("examples:\n  subdivcert holder dfh\n  subdivcert holder dfh2n:3 --json\n"
+               "  subdivcert holder dd:6 --certificates /tmp/certs && subdivcert check /tmp/certs/dd_6_holder.json"),
     "reproduce": ("examples:\n  subdivcert reproduce --jobs 2             # what `make reproduce-tables` runs\n"
                   "  subdivcert reproduce --only core --out /tmp/gen\n"
                   "Interrupting (Ctrl-C / SIGTERM) leaves every file either old or new; rerun to complete."),
@@ -690,6 +721,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     a = add("holder", "certified lower/upper bounds of the Hölder exponent (exact where they meet)")
     scheme_args(a)
+    a.add_argument("--certificates", metavar="DIR", help="write the polytope/spectral/holder certificates (JSON) into DIR")
+    a.add_argument("--max-vertices", type=int, metavar="N", help="budget of the invariant polytope search (default 1500)")
 
     a = add("reproduce", "regenerate the certificates and tables (make reproduce-tables)")
     a.add_argument("--only", action="append", metavar="NAME", help="core, dfh2005, clly2006, figures (repeatable or comma-separated)")

@@ -2,7 +2,7 @@
 
 Each producer is a function ``produce(ctx) -> list[Claim]`` registered in
 :data:`PRODUCERS` under a name (``core``, ``dfh2005``, ``clly2006``,
-``figures``).  It writes files only through :meth:`Context.write_text` /
+``figures``, ``regularity``).  It writes files only through :meth:`Context.write_text` /
 :meth:`Context.write_bytes` / :meth:`Context.write_json` (atomic; recorded for
 the manifest) and runs its independent tasks through ``ctx.executor`` (a
 ``concurrent.futures.Executor``, or ``None`` for in-process).
@@ -24,6 +24,7 @@ PRODUCERS: dict[str, str] = {
     "dfh2005": "subdivcert.papers.dfh2005:produce",
     "clly2006": "subdivcert.papers.clly2006:produce",
     "figures": "subdivcert.figures:produce",
+    "regularity": "subdivcert.regularity.tables:produce",
 }
 
 

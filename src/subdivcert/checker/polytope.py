@@ -25,7 +25,7 @@ H_WINDOWS = ("Daubechies-Lagarias 1992 §2: every level-l window of d^l = S_b^l 
 H_REDUCED = ("block triangular reduction (Jungers 2009 Prop 1.5): Delta^m T_e(b_gamma) = 2^-m T_e(b_(k-1)) Delta^m (m = k-1-gamma) and "
              "T_e(b_gamma) is triangular on ker Delta^m with diagonal 1/2..2^-m (generation of degree k-1), so "
              "JSR_gamma = max(1/2, 2^-m JSR(b_(k-1))) for m >= 1")
-H_LOWER = ("Rioul 1992 Thm 5.1 / Dyn-Levin 2002 §4 (sup-norm form): JSR_gamma < 1 implies C^gamma and "
+H_LOWER = ("Rioul 1992 (the sup-norm criterion) / Dyn-Levin 2002 §4: JSR_gamma < 1 implies C^gamma and "
            "alpha >= gamma + min(1, -log2 JSR_gamma) (alpha = sup{s : phi in C^s})")
 
 

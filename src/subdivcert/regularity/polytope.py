@@ -71,7 +71,7 @@ THEOREM_WINDOWS = ("Daubechies-Lagarias 1992 §2: every level-l window of d^l = 
                    "so sup|d^l| <= C (JSR + eps)^l for every eps > 0 (d >= 1; for d = 0, b = z^j and sup|d^l| = sup|d^0|)")
 THEOREM_REDUCED = ("block triangular reduction (Jungers 2009 Prop 1.5): Delta^m T_e(b_gamma) = 2^-m T_e(b_(k-1)) Delta^m, m = k-1-gamma, "
                    "and T_e(b_gamma) is triangular on ker Delta^m with diagonal 1/2..2^-m, so JSR(b_gamma) = max(1/2, 2^-m JSR(b_(k-1)))")
-THEOREM_LOWER = ("Rioul 1992 Thm 5.1 / Dyn-Levin 2002 §4 (sup-norm form): if JSR_gamma := JSR{T_e(b_gamma)} < 1 then S is C^gamma and "
+THEOREM_LOWER = ("Rioul 1992 (the sup-norm criterion) / Dyn-Levin 2002 §4: if JSR_gamma := JSR{T_e(b_gamma)} < 1 then S is C^gamma and "
                  "alpha >= gamma + min(1, -log2 JSR_gamma)")
 
 
@@ -439,9 +439,7 @@ def _run_mode(rs, Tq, Tf, top, md, exact_rho, r0, max_vertices, stats) -> Polyto
             cert = PolytopeCertificate(rs.scheme, rs.k, rho, md, tuple(tuple(v) for v in Vq), tuple(basis), tuple(witnesses), tuple(top))
             stats[f"{md}_witnesses"] = len(witnesses)
             return PolytopeResult("closed", "ok", cert, r0, tuple(top), len(V), stats)
-        if md != "exact":
-            return PolytopeResult("unknown", f"{len(bad)} witnesses not re-proved exactly (relaxed mode)", None, r0, tuple(top), len(V), stats)
-        for b in bad:
+        for b in bad:  # make those images vertices and search again (deterministic)
             forced[b] = True
     return PolytopeResult("unknown", "budget (exact re-proof rounds)", None, r0, tuple(top), len(V), stats)
 

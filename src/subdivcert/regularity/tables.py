@@ -1,0 +1,105 @@
+"""The ``regularity`` producer: Hölder exponents of the DD 2N-point schemes, the B-splines, the DFH 2n-point
+schemes and the D4 stand-in, each exact or a bracket with both ends certified (``subdivcert reproduce --only regularity``).
+
+Writes ``regularity_dd.csv`` / ``.tex`` (DD N = 2..10, B-splines degree 1..8, the D4 stand-in),
+``regularity_dfh.csv`` / ``.tex`` (DFH §5 R_H, n = 1..10, against the printed table) and, for every
+scheme, the certificates ``certificates/regularity/<name>_{polytope,spectral,holder}.json`` that
+``subdivcert check`` re-proves.  Ledger rows (paper ``REGULARITY``) compare with the values the
+literature prints, each with its source; a proved value that differs is a finding, never a reason to tune.
+"""
+from __future__ import annotations
+
+import re
+from fractions import Fraction
+
+from ..certificates import csv_text, fmt_decimal, fmt_rational, latex_table
+from ..families import bspline, deslauriers_dubuc, dfh_2n_point
+from ..ledger import Claim
+from ..schemes import Scheme
+from .holder import certificates, holder_bounds
+
+PAPER = "REGULARITY"
+CERT_DIR = "certificates/regularity"
+D4_STANDIN = "2131/3120,3691/3120,989/3120,-571/3120"  # rational stand-in for Daubechies' D4 mask (issue 10)
+
+# Published values, copied as data with their source (compared with, never used as inputs)
+LITERATURE = {
+    "dd:4": ("2", "Daubechies-Lagarias 1992, Two-scale difference equations II, §4: DD 4-point exponent 2 (phi' log-Lipschitz, not Lipschitz)"),
+    "dd:6": ("2.830", "Deslauriers-Dubuc 1989 / Daubechies-Lagarias 1992: DD 6-point Hölder exponent about 2.830"),
+}
+PUB_RH = {1: "1", 2: "2.67", 3: "3.51", 4: "4.11", 5: "4.56", 6: "5.27", 7: "5.62", 8: "6.17", 9: "6.49", 10: "7.15"}  # DFH 2005 §5 table
+
+
+def _schemes():
+    out = [("dd", N, deslauriers_dubuc(N)) for N in range(2, 11)]
+    out += [("bspline", d, bspline(d)) for d in range(1, 9)]
+    out.append(("d4-standin", 0, Scheme.from_mask([Fraction(x) for x in D4_STANDIN.split(",")], 0, name="d4-standin")))
+    out += [("dfh2n", n, dfh_2n_point(n)) for n in range(1, 11)]
+    return out
+
+
+def _task(item):
+    fam, n, s = item
+    res = holder_bounds(s)
+    return fam, n, s, res, certificates(res)
+
+
+def _stem(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
+
+
+def _row(fam, n, s, res):
+    lo, up = res.lower, res.upper
+    reason = ""
+    if res.exact is None:
+        if lo is not None and lo.method == "polytope" and lo.polytope.mode == "relaxed":
+            reason = "leading eigenvalue irrational: polytope proved at a rational rho just above it (bracket)"
+        elif res.polytope_status != "closed":
+            reason = f"polytope: {res.polytope_reason}"
+    return [s.name, fmt_rational(lo.value) if lo else "", fmt_decimal(lo.value, 10, "down") if lo else "", lo.method if lo else "",
+            fmt_rational(up.value) if up else "", fmt_decimal(up.value, 10, "up") if up else "",
+            res.exact or "", (up.closed_form or "") if up else "", res.polytope_status, reason]
+
+
+HEADER = ["scheme", "lower", "lower_decimal", "lower_method", "upper", "upper_decimal", "exact", "upper_closed_form", "polytope", "reason"]
+
+
+def produce(ctx) -> list[Claim]:
+    results = ctx.map(_task, _schemes(), label="regularity")
+    claims = []
+    rows_dd, rows_dfh = [], []
+    for fam, n, s, res, certs in results:
+        for kind, rec in certs.items():
+            ctx.write_json(f"{CERT_DIR}/{_stem(s.name)}_{kind}.json", rec)
+        row = _row(fam, n, s, res)
+        (rows_dfh if fam == "dfh2n" else rows_dd).append(row)
+        cert = next((f"{CERT_DIR}/{_stem(s.name)}_{k}.json" for k in ("holder", "spectral", "polytope") if k in certs), "")
+        lo, up = res.lower, res.upper
+        ours = (f"exactly {res.exact}" if res.exact else f"[{fmt_decimal(lo.value, 10, 'down')}, {fmt_decimal(up.value, 10, 'up')}]"
+                if lo and up else "unknown")
+        if s.name in LITERATURE:
+            pub, src = LITERATURE[s.name]
+            pv = Fraction(pub)
+            tol = Fraction(1, 2 * 10 ** (len(pub.split(".")[1]) if "." in pub else 0)) if "." in pub else Fraction(0)
+            ok = lo is not None and up is not None and lo.value <= pv + tol and up.value >= pv - tol
+            claims.append(Claim(PAPER, f"holder-{s.name}", src.split(":")[0], f"Hölder exponent of the {s.name} scheme", pub, ours,
+                                "reproduced" if ok else "differs", cert, src + ("; ours: " + "; ".join(res.statements))))
+        if fam == "dfh2n" and lo is not None and up is not None:
+            pub = PUB_RH[n]
+            pv = Fraction(pub)
+            status = "improved" if lo.value > pv + Fraction(1, 200) or res.exact else ("reproduced" if lo.value >= pv - Fraction(1, 200) else "unverifiable")
+            claims.append(Claim(PAPER, f"dfh-RH-n{n}", "DFH 2005 §5, table R_H", f"Hölder regularity of the DFH {2 * n}-point scheme (printed: a lower bound)",
+                                pub, ours, status, cert,
+                                f"lower: {lo.method}" + (f" ({lo.polytope.mode}, rho = {lo.polytope.rho})" if lo.method == "polytope" else "")
+                                + f"; upper: eigenvalue of T_{''.join(map(str, up.word))} at gamma = {up.gamma}"
+                                + ("" if res.polytope_status == "closed" else f"; polytope {res.polytope_status}: {res.polytope_reason}")))
+    cap = "Hölder exponents alpha = sup{s : phi in C^s}: certified lower/upper bounds, exact where they provably meet (subdivcert.regularity)."
+    ctx.write_text("regularity_dd.csv", csv_text(HEADER, rows_dd))
+    ctx.write_text("regularity_dd.tex", latex_table(["scheme", "lower", "upper", "exact", "reason"],
+                                                   [[r[0], r[2], r[5], r[6], r[9]] for r in rows_dd], caption="DD 2N-point, B-splines, D4 stand-in. " + cap,
+                                                   label="tab:regularity-dd"))
+    ctx.write_text("regularity_dfh.csv", csv_text(["published_RH"] + HEADER, [[PUB_RH[i + 1]] + r for i, r in enumerate(rows_dfh)]))
+    ctx.write_text("regularity_dfh.tex", latex_table(["n", "published", "lower", "upper", "exact", "reason"],
+                                                    [[i + 1, PUB_RH[i + 1], r[2], r[5], r[6], r[9]] for i, r in enumerate(rows_dfh)],
+                                                    caption="DFH 2005 §5, R_H of the 2n-point schemes. " + cap, label="tab:regularity-dfh"))
+    return claims
