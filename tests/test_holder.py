@@ -48,8 +48,9 @@ def test_dfh_bounds_bracket_and_consistent():
     assert lo < hi
     assert r.lower.gamma == 2 and r.upper.gamma == 2
     # ours: exactly 2 - log2(9/16) = 6 - 2 log2 3 = 2.830075 (upper: eigenvalue 9/16 of T_0; lower: invariant polytope
-    # of the reduced system T_e(b_4) at rho = 9/4 = 2^2 * 9/16)
-    assert r.exact == "2 - log2(9/16)" and r.lower.method == "polytope" and r.lower.norm_bound == Fraction(9, 4)
+    # of the reduced system T_e(b_4) at rho = 9/4 = 2^2 * 9/16, so JSR{T_e(b_2)} <= 9/16)
+    assert r.exact == "2 - log2(9/16)" and r.lower.method == "polytope" and r.lower.polytope.rho == Fraction(9, 4)
+    assert r.lower.norm_bound == Fraction(9, 16)
     assert lo < 2 + math.log2(16 / 9) < hi and hi - lo < Fraction(1, 10 ** 8)
     assert hi >= Fraction(267, 100)  # the published lower bound is not contradicted
     # norms alone (l <= 16) give 2.6357

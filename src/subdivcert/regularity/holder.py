@@ -71,7 +71,7 @@ class LowerBound:
     value: Fraction  # certified: alpha >= value
     gamma: int
     ell: int
-    norm_bound: Fraction  # norms: proved N_ell(b_gamma) <= norm_bound < 1; polytope: rho (JSR of the reduced system <= rho)
+    norm_bound: Fraction  # norms: proved N_ell(b_gamma) <= norm_bound < 1; polytope: JSR{T_e(b_gamma)} <= norm_bound (ell = 1)
     norm_exact: Optional[Fraction]  # the exact norm when computed
     capped: bool  # the bound is the integer gamma + 1 (a supremum: C^(gamma+1-eps) for every eps)
     method: str = "norm"  # "norm" | "polytope"
@@ -161,7 +161,9 @@ def polytope_lower(scheme: Scheme, **kw) -> tuple[Optional[LowerBound], object]:
         return None, res
     c = res.certificate
     value, gamma, capped = c.lower()
-    return LowerBound(value, gamma, 1, c.rho, None, capped, "polytope", c), res
+    m = c.k - 1 - gamma
+    J = max(Fraction(1, 2), c.rho / 2 ** m) if m >= 1 else c.rho  # the level-gamma JSR bound (block triangular)
+    return LowerBound(value, gamma, 1, J, None, capped, "polytope", c), res
 
 
 # ------------------------------------------------------------------ result

@@ -114,6 +114,10 @@ class PolytopeCertificate:
     def dim(self) -> int:
         return len(self.vertices[0]) if self.vertices else 0
 
+    def __len__(self) -> int:
+        """The number of vertices."""
+        return len(self.vertices)
+
     def lower(self) -> tuple[Fraction, int, bool]:
         """``(value, gamma, capped)``: certified ``alpha >= value`` (``value = min(k, k-1-log2 rho)`` rounded down)
         with ``C^gamma`` from ``JSR_gamma < 1``; ``capped`` when the bound is an integer reached exactly."""
