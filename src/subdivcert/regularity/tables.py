@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from fractions import Fraction
 
-from ..certificates import csv_text, fmt_decimal, fmt_rational, latex_table
+from ..certificates import fmt_decimal, fmt_rational
 from ..families import bspline, deslauriers_dubuc, dfh_2n_point
 from ..ledger import Claim
 from ..schemes import Scheme
@@ -93,13 +93,6 @@ def produce(ctx) -> list[Claim]:
                                 f"lower: {lo.method}" + (f" ({lo.polytope.mode}, rho = {lo.polytope.rho})" if lo.method == "polytope" else "")
                                 + f"; upper: eigenvalue of T_{''.join(map(str, up.word))} at gamma = {up.gamma}"
                                 + ("" if res.polytope_status == "closed" else f"; polytope {res.polytope_status}: {res.polytope_reason}")))
-    cap = "Hölder exponents alpha = sup{s : phi in C^s}: certified lower/upper bounds, exact where they provably meet (subdivcert.regularity)."
-    ctx.write_text("regularity_dd.csv", csv_text(HEADER, rows_dd))
-    ctx.write_text("regularity_dd.tex", latex_table(["scheme", "lower", "upper", "exact", "reason"],
-                                                   [[r[0], r[2], r[5], r[6], r[9]] for r in rows_dd], caption="DD 2N-point, B-splines, D4 stand-in. " + cap,
-                                                   label="tab:regularity-dd"))
-    ctx.write_text("regularity_dfh.csv", csv_text(["published_RH"] + HEADER, [[PUB_RH[i + 1]] + r for i, r in enumerate(rows_dfh)]))
-    ctx.write_text("regularity_dfh.tex", latex_table(["n", "published", "lower", "upper", "exact", "reason"],
-                                                    [[i + 1, PUB_RH[i + 1], r[2], r[5], r[6], r[9]] for i, r in enumerate(rows_dfh)],
-                                                    caption="DFH 2005 §5, R_H of the 2n-point schemes. " + cap, label="tab:regularity-dfh"))
+    ctx.write_table("regularity_dd", HEADER, rows_dd)
+    ctx.write_table("regularity_dfh", ["published_RH"] + HEADER, [[PUB_RH[i + 1]] + r for i, r in enumerate(rows_dfh)])
     return claims

@@ -421,6 +421,27 @@ SCHEMES = Table(
      Col("norm_decimal", r"$N_\ell(b_\gamma)$", align="r", cell=lambda r: f"${sig(r['norm_decimal'], 12)}$" if r["norm_decimal"] else "")),
     long=True)
 
+# ------------------------------------------------------------------ regularity (issue 10)
+def _reg_scheme(r: dict) -> str:
+    return _scheme_name({"name": r["scheme"]}) if r["scheme"] != "d4-standin" else r"D4 stand-in (rational)"
+
+
+_REG_COLS = (Col("lower_decimal", "certified lower bound", "pad:10", "r"), Col("upper_decimal", "certified upper bound", "pad:10", "r"),
+             Col("exact", "exact value", "math", "l"), Col("reason", "why not exact", align="l", cell=lambda r: M.tex_text_plain(r["reason"])))
+
+REGULARITY_DD = Table(
+    "regularity_dd", r"H\"older exponents of the DD $2N$-point schemes and the B-splines",
+    r"H\"older exponents $\alpha=\sup\{s:\varphi\in C^s\}$: certified lower bound (invariant polytope or norms) and upper "
+    r"bound (an exact eigenvalue of a product of transition matrices), 10 decimals rounded toward the outside; exact where "
+    r"they provably meet (\texttt{subdivcert.regularity}).",
+    (Col("scheme", "scheme", cell=_reg_scheme),) + _REG_COLS)
+
+REGULARITY_DFH = Table(
+    "regularity_dfh", r"DFH \S5: $R_H$ of the $2n$-point schemes, both sides",
+    r"DFH 2005, \S5: the printed H\"older regularity $R_H$ (a lower bound) against certified lower and upper bounds "
+    r"(\texttt{subdivcert.regularity}), 10 decimals rounded toward the outside; exact where they provably meet.",
+    (Col("scheme", "scheme", cell=_reg_scheme), Col("published_RH", "printed $R_H$", "decimal", "r")) + _REG_COLS)
+
 # stem -> tables (the first is <stem>.tex, the second <stem>_all.tex)
 TWINS: dict[str, list[Table]] = {  # in the order of the papers
     "dfh2005_sec3": [DFH_SEC3], "dfh2005_convergence": [DFH_CONV], "dfh2005_sec4": [DFH_SEC4],
@@ -432,6 +453,7 @@ TWINS: dict[str, list[Table]] = {  # in the order of the papers
     "clly2006_table4": [CLLY_TABLE4, CLLY_TABLE4_ALL], "clly2006_table4_diffs": [CLLY_TABLE4_DIFFS],
     "clly2006_theorem3": [CLLY_THEOREM3],
     "schemes": [SCHEMES],
+    "regularity_dd": [REGULARITY_DD], "regularity_dfh": [REGULARITY_DFH],
 }
 NOT_TWINNED = {"claims": "printed by the report as the per-paper ledgers (subdivcert.report)"}
 
