@@ -62,10 +62,7 @@ class Scheme:
         These are necessary for convergence (Dyn 1992, sum rules of order 1);
         they are not sufficient.
         """
-        s1 = self.symbol(1)
-        sm1 = self.symbol(-1)
-        if s1 != 2 or sm1 != 0:
-            raise SchemeError(f"not a convergent scheme: a(1) = {s1} (need 2), a(-1) = {sm1} (need 0)")
+        _check_sums(self.symbol(1), self.symbol(-1), "")
 
     def difference(self, gamma: int) -> Laurent:
         """``b_gamma = 2**gamma a / (1+z)**(gamma+1)``; raises SchemeError if it does not divide."""
@@ -82,6 +79,19 @@ class Scheme:
         return [str(c) for c in self.mask]
 
 
+def _check_sums(s1, sm1, where: str) -> None:
+    """The necessary conditions ``a(1) = 2``, ``a(-1) = 0`` (``sm1 = None``: not
+    checked here) of a convergent binary scheme, with a hint when ``a(1)`` is an integer m >= 3: an arity-m mask sums to m."""
+    if s1 == 2 and (sm1 is None or sm1 == 0):
+        return
+    msg = f"not a convergent scheme{where}: a(1) = {s1} (need 2)" + ("" if sm1 is None else f", a(-1) = {sm1} (need 0)")
+    s1 = to_fraction(s1)
+    if s1.denominator == 1 and s1 >= 3:
+        msg += (f"; only binary (arity 2) schemes are supported, and a(1) = {s1} looks like an arity-{s1} mask"
+                f" (the mask of an arity-m scheme sums to m)")
+    raise SchemeError(msg)
+
+
 @dataclass(frozen=True)
 class Family:
     """``a_t(z) = a0(z) + t * a1(z)``, a one-parameter family of schemes."""
@@ -92,6 +102,35 @@ class Family:
     param: str = "t"
     description: str = ""
     instance_name: Optional[Callable[[Fraction], str]] = field(default=None, compare=False, repr=False)
+
+    @classmethod
+    def from_masks(cls, a0, a1, offset: int = 0, name: str = "user", param: str = "t",
+                   description: str = "user family a0 + t a1") -> "Family":
+        """``a_t = a0 + t a1`` from two masks of exact rationals whose first
+        coefficients both belong to ``z**offset``.
+
+        >>> Family.from_masks(["1/4", "3/4", "3/4", "1/4"], [1, -1, -1, 1], offset=-2).at("1/16").mask_strings()
+        ['5/16', '11/16', '11/16', '5/16']
+        """
+        if len(a0) == 0 or len(a1) == 0:
+            raise SchemeError("empty mask")
+        fam = cls(name, Laurent.from_coeffs(list(a0), offset), Laurent.from_coeffs(list(a1), offset), param, description)
+        if fam.a1.is_zero():
+            raise SchemeError("a1 is identically zero: that is a single scheme (use Scheme.from_mask)")
+        return fam
+
+    def check_convergence_conditions(self) -> None:
+        """Raise :class:`SchemeError` unless ``a_t(1) = 2`` for every t
+        (``a0(1) = 2``, ``a1(1) = 0``); necessary for convergence, not sufficient.
+
+        ``a_t(-1) = 0`` is the divisibility by ``(1+z)``, which
+        :meth:`divisibility_points` decides (for every t, or isolated t).
+        """
+        s0, s1 = self.a0(1), self.a1(1)
+        if s1 != 0:
+            raise SchemeError(f"a_{self.param}(1) = {s0} + {s1} {self.param} is not 2 for every {self.param} "
+                              f"(need a1(1) = 0): not a family of convergent schemes")
+        _check_sums(s0, None, f" for any {self.param}")
 
     def at(self, t) -> Scheme:
         tq = to_fraction(t)

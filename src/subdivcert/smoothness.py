@@ -48,7 +48,12 @@ class SmoothnessCertificate:
 
 def certify(scheme: Scheme, gamma: int, ell_max: int = 16, ell_min: int = 1) -> Optional[SmoothnessCertificate]:
     """The certificate with the smallest ``l`` in ``[ell_min, ell_max]`` with
-    ``N_l(b_gamma) < 1`` (exact), or ``None`` if none (undecided: "unknown")."""
+    ``N_l(b_gamma) < 1`` (exact), or ``None`` if none (undecided: "unknown").
+
+    Precondition, checked (:class:`SchemeError`): ``a(1) = 2`` and ``a(-1) = 0``;
+    the theorem needs them, and ``N_l(b_gamma) < 1`` alone does not imply convergence.
+    """
+    scheme.check_convergence_conditions()
     b = scheme.difference(gamma)
     for ell in range(ell_min, ell_max + 1):
         enc = norms.norm_enclosure(b, ell)
@@ -66,6 +71,7 @@ def max_smoothness(scheme: Scheme, ell_max: int = 16) -> tuple[Optional[Smoothne
     Returns ``(cert, k)`` where k is the factor order; ``cert`` is None when not
     even C^0 is certified.  gamma ranges over 0..k-1 (the admissible ones).
     """
+    scheme.check_convergence_conditions()
     k = scheme.factor_order()
     best = None
     for gamma in range(0, k):

@@ -872,6 +872,7 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
     """
     if not isinstance(family, Family):
         raise SchemeError("certify_range needs a one-parameter Family")
+    family.check_convergence_conditions()  # a_t(1) = 2 for every t: the theorem needs it
     if gamma < 0 or ell < 1:
         raise SchemeError("need gamma >= 0 and ell >= 1")
     prog = progress or (lambda msg: None)

@@ -94,6 +94,7 @@ def _end_text(end) -> str:
 
 def run(args) -> int:
     fam = _family_arg(args)
+    fam.check_convergence_conditions()  # before any work: a_t(1) = 2 for every t
     if args.gamma < 0:
         raise UsageError("--gamma must be >= 0")
     window = parse_window(args.window) if args.window else None
