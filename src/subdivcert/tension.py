@@ -66,7 +66,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Callable, Optional, Sequence
+from typing import Callable, NamedTuple, Optional, Sequence
 
 import flint
 import numpy as np
@@ -495,6 +495,23 @@ def class_polynomials(prob: _Problem, j: int) -> ClassPolys:
 
 
 # ---------------------------------------------------------------- public data types
+class RangeProgress(NamedTuple):
+    """What :func:`certify_range` reports to its ``progress`` callback after each
+    decided node (display only; ``str()`` is a one-line summary)."""
+
+    family: str
+    gamma: int
+    fraction: float  # width of the window decided so far / width of the window
+    leaves: int
+    pending: int
+    evals: int  # all-class bound evaluations so far
+    max_evals: int  # the budget
+
+    def __str__(self) -> str:
+        return (f"{self.family} C^{self.gamma}: {100 * self.fraction:.1f}% of the window decided, {self.leaves} leaves, "
+                f"{self.pending} pending, {self.evals}/{self.max_evals} evaluations")
+
+
 @dataclass
 class ExactEndpoint:
     classes: list[int]
@@ -859,14 +876,15 @@ def _split(node, hot, nonhot, oc=None):
     return [_Node(lo, mid, hot, nonhot, oc, node.store), _Node(mid, hi, hot, nonhot, oc, node.store)]
 
 
-def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[[str], None]] = None,
+def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress: Optional[Callable[["RangeProgress"], None]] = None,
                   exact_ends: bool = True, use_store: bool = True, max_evals: int = 600,
                   max_stores: int = MAX_STORES) -> RangeResult:
     """The set of t in ``window`` with ``(1+z)^(gamma+1) | a_t`` and ``N_l(b_gamma(t)) < 1``.
 
     Preconditions: ``family`` is a :class:`Family`, ``gamma >= 0``, ``ell >= 1``;
     ``window`` is ``None`` (then :func:`default_window`, proved to contain the
-    whole set) or a pair of rationals ``lo < hi``.  See the module docstring
+    whole set) or a pair of rationals ``lo < hi``.  ``progress`` (optional) is
+    called with a :class:`RangeProgress` after every decided node.  See the module docstring
     for what is proved.  Undecided pieces (never expected) are listed in
     ``.undecided``; they are not claimed either way.
     """
@@ -895,6 +913,7 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
         prob.store = prob.build_store((wlo + whi) / 2, sigma)
     todo = [_Node(wlo, whi, store=prob.store)]
     leaves = []
+    decided = Fraction(0)  # total width of the decided leaves (for progress only)
     while todo:
         if stats.get("ball_evals", 0) >= max_evals:
             # budget exhausted (deterministic: a count, not a time): nothing more is claimed
@@ -910,8 +929,9 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
             todo.extend(reversed(kids))
         else:
             leaves.append(node)
-        if (stats.get("ball_evals", 0) + stats.get("exact_evals", 0)) % 500 == 0:
-            prog(f"{frec['name']} C^{gamma}: {len(leaves)} leaves, {len(todo)} pending")
+            decided += node.hi - node.lo
+        prog(RangeProgress(frec["name"], gamma, float(decided / (whi - wlo)), len(leaves), len(todo),
+                           stats.get("ball_evals", 0), max_evals))
     leaves.sort(key=lambda n: n.lo)
     res = RangeResult(frec, gamma, ell, "interval", (wlo, whi))
     res.stats = stats

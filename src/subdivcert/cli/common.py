@@ -13,13 +13,13 @@ import sys
 from fractions import Fraction
 
 from ..certificates import fmt_decimal, fmt_rational, json_text
+from ..inputs import InputError, parse_mask, parse_rational, parse_window, resolve  # noqa: F401 (re-exported)
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
 EXIT_SIGINT, EXIT_SIGTERM = 130, 143
 
 
-class UsageError(Exception):
-    """Bad command-line input: reported in one line, exit code 2."""
+UsageError = InputError  # bad command-line input: reported in one line, exit code 2
 
 
 class Terminated(BaseException):
@@ -35,9 +35,7 @@ class Parser(argparse.ArgumentParser):
 
 
 FORMATTER = argparse.RawDescriptionHelpFormatter
-MAX_EXPONENT = 4000  # "1e999999999" would build a billion-digit integer
 NEGATIVE_VALUE_RE = re.compile(r"^-\.?\d")
-_RATIONAL_RE = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(\s*/\s*[-+]?\d+)?\s*$")
 
 
 def add_command(sub, name: str, help_: str, epilog: str):
@@ -51,65 +49,6 @@ def scheme_args(q) -> None:
     q.add_argument("--param", metavar="T", help="the parameter of a family (exact rational)")
     q.add_argument("--offset", type=int, default=0, metavar="K", help="exponent of the first raw-mask coefficient (default 0)")
     q.add_argument("--json", action="store_true", help="machine-readable output (see README)")
-
-
-def parse_rational(text: str, what: str = "rational") -> Fraction:
-    """``"p/q"``, an integer or a finite decimal, read exactly.  Raises UsageError."""
-    m = _RATIONAL_RE.match(str(text)) if text is not None else None
-    if m is None:
-        raise UsageError(f"malformed {what} {text!r}: expected an exact rational like -5/128 or 0.25")
-    if m.group(3) and abs(int(m.group(3)[1:])) > MAX_EXPONENT:
-        raise UsageError(f"malformed {what} {text!r}: decimal exponent beyond +-{MAX_EXPONENT}")
-    try:
-        return Fraction(str(text).replace(" ", ""))
-    except ZeroDivisionError:
-        raise UsageError(f"malformed {what} {text!r}: zero denominator") from None
-    except ValueError as e:
-        raise UsageError(f"malformed {what} {text!r}: {e}") from None
-
-
-def parse_mask(text: str) -> list[Fraction]:
-    """A comma-separated list of exact rationals (``"-1/16,0,9/16,1,9/16,0,-1/16"``)."""
-    items = [s.strip() for s in str(text).split(",")]
-    if all(s == "" for s in items):
-        raise UsageError("empty mask: give the coefficients as \"c0,c1,...\"")
-    return [parse_rational(s, "mask coefficient") for s in items]
-
-
-def parse_window(text: str) -> tuple[Fraction, Fraction]:
-    parts = str(text).split(",")
-    if len(parts) != 2:
-        raise UsageError(f"malformed window {text!r}: expected a,b with rationals a < b")
-    a, b = (parse_rational(p, "window end") for p in parts)
-    if not a < b:
-        raise UsageError(f"empty window [{a}, {b}]: need a < b")
-    return a, b
-
-
-def _looks_like_mask(spec: str) -> bool:
-    return "," in spec or bool(_RATIONAL_RE.match(spec))
-
-
-def resolve(spec: str, param=None, offset: int = 0, need_scheme: bool = True):
-    """A registry name or a raw mask -> Scheme (or Family when ``need_scheme`` is False
-    and no ``param`` is given).  Raises UsageError / SchemeError on bad input."""
-    from ..families import lookup
-    from ..schemes import Family, Scheme
-
-    if _looks_like_mask(spec):
-        if param is not None:
-            raise UsageError("--param applies to a registry family, not to a raw mask")
-        return Scheme.from_mask(parse_mask(spec), offset, name="user")
-    obj = lookup(spec)
-    if isinstance(obj, Family):
-        if param is None:
-            if need_scheme:
-                raise UsageError(f"{spec} is a family in {obj.param}: give --param {obj.param.upper()} (e.g. --param 1/32)")
-            return obj
-        return obj.at(parse_rational(param, f"--param ({obj.param})"))
-    if param is not None:
-        raise UsageError(f"{spec} is a single scheme; --param applies only to families")
-    return obj
 
 
 def scheme_arg(args):
