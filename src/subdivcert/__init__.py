@@ -1,2 +1,35 @@
-"""subdivcert: exact, re-checkable certificates for univariate subdivision schemes."""
+"""subdivcert: exact, re-checkable certificates for univariate subdivision schemes.
+
+The Python API (:mod:`subdivcert.api`; README.md, "Python API"):
+
+>>> import subdivcert as sc
+>>> sc.certify_smoothness("dfh")
+Smoothness(dfh is C^2: N_2(b_2) = 117/128 < 1)
+
+The names below are imported on first use (PEP 562), so that
+``python -m subdivcert.checker`` still needs nothing but the standard library.
+"""
 __version__ = "0.1.0"
+
+_API = {name: "api" for name in (
+    "scheme", "family", "certify_smoothness", "norm", "omega_range", "holder", "check",
+    "Smoothness", "GammaTry", "Norm", "Range", "Component", "RangeEnd", "PointNorm", "AlgebraicNumber",
+    "Holder", "CheckReport", "CheckItem")}
+_API.update({"Scheme": "schemes", "Family": "schemes", "SchemeError": "schemes", "InputError": "inputs"})
+
+__all__ = ["__version__", *_API]
+
+
+def __getattr__(name):
+    mod = _API.get(name)
+    if mod is None:
+        raise AttributeError(f"module 'subdivcert' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{mod}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_API))

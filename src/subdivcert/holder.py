@@ -644,7 +644,7 @@ def _gauge_certificate(V: list, x: list) -> Optional[list]:
     return [y[j] - y[k + j] for j in range(k)]
 
 
-def invariant_polytope(tr: Transition, rho: Fraction, max_vertices: int = 40) -> Optional[list]:
+def invariant_polytope(tr: Transition, rho: Fraction, max_vertices: int = 40, progress=None) -> Optional[list]:
     """Vertices V of a polytope ``P = absconv(V)`` spanning R^dim with ``B_e v in rho P`` for all e, v (exact), or None.
 
     The polytope algorithm (Guglielmi–Protasov): start from the eigenvectors
@@ -653,8 +653,10 @@ def invariant_polytope(tr: Transition, rho: Fraction, max_vertices: int = 40) ->
     Termination proves ``JSR({B_e}) <= rho`` (the gauge of P is an operator
     norm with ``||B_e|| <= rho``).  Every inclusion is re-verified from its
     exact coefficients before returning.  None ("unknown") if no invariant
-    polytope is found within ``max_vertices``.
+    polytope is found within ``max_vertices``.  ``progress(stage)`` (optional,
+    display only) is called before every exact LP.
     """
+    tick = progress or (lambda stage: None)
     n = tr.dim
     Bs = [[[to_fraction(B[i, j]) for j in range(n)] for i in range(n)] for B in tr.B]
     lamI = flint.fmpq_mat(n, n, [to_fmpq(rho if i == j else 0) for i in range(n) for j in range(n)])
@@ -674,6 +676,7 @@ def invariant_polytope(tr: Transition, rho: Fraction, max_vertices: int = 40) ->
         v = todo.pop(0)
         for B in Bs:
             x = [sum(B[i][j] * v[j] for j in range(n)) / rho for i in range(n)]
+            tick(f"invariant polytope: {len(V)} vertices")
             mu = _gauge_certificate(V, x)
             if mu is None or sum(abs(t) for t in mu) > 1:
                 V.append(x)
@@ -685,13 +688,14 @@ def invariant_polytope(tr: Transition, rho: Fraction, max_vertices: int = 40) ->
     for v in V:  # re-verify every inclusion exactly
         for B in Bs:
             x = [sum(B[i][j] * v[j] for j in range(n)) / rho for i in range(n)]
+            tick(f"invariant polytope: re-verifying {len(V)} vertices")
             mu = _gauge_certificate(V, x)
             if mu is None or sum(abs(t) for t in mu) > 1 or any(sum(mu[j] * V[j][i] for j in range(len(V))) != x[i] for i in range(n)):
                 return None
     return V
 
 
-def _polytope_lower(scheme: Scheme, ub: "UpperBound") -> Optional[LowerBound]:
+def _polytope_lower(scheme: Scheme, ub: "UpperBound", progress=None) -> Optional[LowerBound]:
     """When the upper bound comes from a rational eigenvalue of a single letter, try to prove JSR = |lambda| (L = 1 system)."""
     if ub is None or ub.boundary or ub.lam_exact is None or len(ub.word) != 1:
         return None
@@ -699,7 +703,7 @@ def _polytope_lower(scheme: Scheme, ub: "UpperBound") -> Optional[LowerBound]:
     tr1 = transition_matrices(scheme, ub.gamma, 1)
     if tr1.dim == 0:
         return None
-    V = invariant_polytope(tr1, rho)
+    V = invariant_polytope(tr1, rho, progress=progress)
     if V is None:
         return None
     beta = _rational_below_log_ratio(rho, 1)
@@ -745,16 +749,20 @@ def _exact_form(lb: LowerBound, ub: UpperBound) -> Optional[str]:
     return None
 
 
-def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int = 2) -> HolderResult:
+def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int = 2, progress=None) -> HolderResult:
     """Certified ``lower <= alpha <= upper`` (see module docstring for the theorems and conditions).
 
     The upper bound is tried at the lower bound's gamma (where ``C^gamma`` is
     already certified by the same norm) and at ``gamma - 1``; the smaller
-    certified value is kept.  ``None`` fields are "unknown".
+    certified value is kept.  ``None`` fields are "unknown".  ``progress(stage)``
+    (optional, display only) is called at each stage and before each exact LP
+    of the invariant-polytope search.
     """
+    tick = progress or (lambda stage: None)
     if not isinstance(scheme, Scheme):
         raise SchemeError("holder_bounds needs a Scheme (for a family use family.at(t))")
     scheme.check_convergence_conditions()
+    tick("lower bound (norms)")
     lb = lower_bound(scheme, ell_max)
     if lb is None:
         return HolderResult(scheme, None, None, "no C^0 certificate: nothing is certified", None)
@@ -762,6 +770,7 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
     for g in (lb.gamma, lb.gamma - 1):
         if g < 0:
             continue
+        tick(f"upper bound at gamma = {g} (spectral radii)")
         u, why = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma))
         if u is not None and (ub is None or u.value < ub.value):
             ub, reason = u, why
@@ -771,7 +780,7 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
         raise AssertionError(f"{scheme.name}: certified lower {lb.value} > certified upper {ub.value}")
     exact = _exact_form(lb, ub) if ub is not None else None
     if exact is None and ub is not None:
-        pl = _polytope_lower(scheme, ub)
+        pl = _polytope_lower(scheme, ub, progress=tick)
         if pl is not None and pl.value >= lb.value:
             lb = pl
             exact = ub.closed_form  # both bounds are the real number gamma - log2|lambda|

@@ -107,3 +107,22 @@ def resolve(spec: str, param=None, offset: int = 0, need_scheme: bool = True, fl
     if param is not None:
         raise InputError(f"{spec} is a single scheme; {flag} applies only to families")
     return obj
+
+
+def check_norm_size(b, ell: int, exact: bool) -> None:
+    """Refuse (``norms.NormTooLarge``, with the estimate) an ``N_ell`` that would not
+    fit the memory limit: checked before work starts."""
+    from . import norms
+
+    est = norms.estimate_bytes(b, ell, exact)
+    if est > norms.DEFAULT_MEMORY_LIMIT:
+        raise norms.NormTooLarge(f"N_{ell} ({'exact' if exact else 'certified'} path) needs about {est / 2 ** 30:.1f} GiB "
+                                 f"({norms.iterated_length(b, ell)} coefficients); the limit is "
+                                 f"{norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")
+
+
+def check_ell(ell, what: str = "--ell") -> None:
+    if isinstance(ell, bool) or not isinstance(ell, int):
+        raise InputError(f"{what} must be an integer (got {ell!r})")
+    if ell < 1:
+        raise InputError(f"{what} must be >= 1 (got {ell})")

@@ -13,7 +13,8 @@ import sys
 from fractions import Fraction
 
 from ..certificates import fmt_decimal, fmt_rational, json_text
-from ..inputs import InputError, parse_mask, parse_rational, parse_window, resolve  # noqa: F401 (re-exported)
+from ..inputs import InputError, check_ell, parse_mask, parse_rational, parse_window, resolve  # noqa: F401 (re-exported)
+from ..inputs import check_norm_size as refuse_if_too_large  # noqa: F401
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
 EXIT_SIGINT, EXIT_SIGTERM = 130, 143
@@ -56,22 +57,6 @@ def scheme_arg(args):
     s = resolve(args.scheme, args.param, args.offset)
     s.check_convergence_conditions()
     return s
-
-
-def check_ell(ell: int, what: str = "--ell") -> None:
-    if ell < 1:
-        raise UsageError(f"{what} must be >= 1 (got {ell})")
-
-
-def refuse_if_too_large(b, ell: int, exact: bool) -> None:
-    """Estimate first and refuse with the estimate (``norms.NormTooLarge``)."""
-    from .. import norms
-
-    est = norms.estimate_bytes(b, ell, exact)
-    if est > norms.DEFAULT_MEMORY_LIMIT:
-        raise norms.NormTooLarge(f"N_{ell} ({'exact' if exact else 'certified'} path) needs about {est / 2 ** 30:.1f} GiB "
-                                 f"({norms.iterated_length(b, ell)} coefficients); the limit is "
-                                 f"{norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")
 
 
 # ------------------------------------------------------------------ output
