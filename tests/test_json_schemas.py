@@ -77,11 +77,13 @@ NORM = {"schema": str, "scheme": SCHEME, "param": OPT_RAT, "gamma": int, "ell": 
         "less_than_one": (bool, None), "argmax_class": int}
 LAURENT = {"mask": [RAT], "offset": int}
 FAMILY = {"name": str, "param": str, "a0": LAURENT, "a1": LAURENT}
-END = {"type": (str, None), "t_in": OPT_RAT, "t_out": OPT_RAT,
-       "exact": ({"defining_poly": [str], "isolating": [OPT_RAT], "decimal": str}, None)}
+END = {"type": str, "t_in": RAT, "t_out": RAT, "open": (bool, None),
+       "exact": ({"defining_poly": [str], "coefficient_order": str, "degree": int, "id": str,
+                  "isolating": [RAT], "decimal": str}, None)}
 RANGE = {"schema": str, "family": FAMILY, "gamma": int, "ell": int, "window": ([RAT], None), "kind": str,
          "components": [{"lower": END, "upper": END, "cover_size": int}],
          "points": [{"t": RAT, "norm": RAT, "ell": int, "inside": bool}],
+         "undecided": [[RAT]],
          "certificate": (dict, None)}
 HOLDER = {"schema": str, "scheme": SCHEME, "param": OPT_RAT, "lower": (str, None), "upper": (str, None),
           "exact": (str, None), "details": (dict, list, str, None)}
@@ -125,8 +127,21 @@ def test_norm_schema(capsys, exact):
 def test_range_schema(capsys):
     d = _json(capsys, ["range", "dgl", "--gamma", "1", "--ell", "4", "--window", "1/100,1/10", "--json"])
     _check(d, RANGE)
-    assert d["schema"] == "subdivcert-range/1"
+    assert d["schema"] == "subdivcert-range/2"
     assert d["kind"] in ("interval", "point", "empty")
+
+
+def test_range_schema_exact_end(capsys):
+    """An exact end names its coefficient order; DFH §4: the upper end of the C^2 range at
+    ell = 2 is the root of 1280 w^2 + 32 w - 1, i.e. ascending coefficients [-1, 32, 1280]."""
+    d = _json(capsys, ["range", "dfh-tension", "--gamma", "2", "--ell", "2", "--json"])
+    _check(d, RANGE)
+    (c,) = d["components"]
+    ex = c["upper"]["exact"]
+    assert ex["coefficient_order"] == "ascending" and ex["defining_poly"] == ["-1", "32", "1280"] and ex["degree"] == 2
+    lo, hi = map(Fraction, ex["isolating"])
+    assert lo * lo * 1280 + 32 * lo - 1 < 0 < hi * hi * 1280 + 32 * hi - 1
+    assert c["lower"]["type"] == "degenerate" and c["lower"]["t_out"] == "0" and c["lower"]["open"] is True
 
 
 def _holder_ready():

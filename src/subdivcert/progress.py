@@ -63,7 +63,7 @@ class FractionBar:
 
     def __init__(self, desc: str = "", enabled=None, notebook: bool = False):
         self._bar = bar(total=1000, desc=desc, unit="‰", enabled=enabled, notebook=notebook,
-                        bar_format="{desc}: {percentage:5.1f}%|{bar}| [{elapsed}<{remaining}] {postfix}")
+                        bar_format="{desc}: {percentage:5.1f}%|{bar}| [{elapsed}<{remaining}{postfix}]")
         self._done = 0
 
     def update_to(self, fraction: float, postfix: str = "") -> None:

@@ -1,14 +1,8 @@
 """``subdivcert norm``: N_ell(b_gamma) as a certified enclosure or an exact rational."""
 from __future__ import annotations
 
-from fractions import Fraction
-
-from ..certificates import fmt_decimal, fmt_rational, scheme_record
-from .common import (EXIT_OK, add_command, check_ell, out, param_str, refuse_if_too_large, scheme_arg,
-                     scheme_args, show_exact)
-
-SCHEMA_NORM = "subdivcert-norm/1"
-REL_WIDTH = Fraction(1, 10 ** 9)  # a float64 enclosure wider than this (relative) is tightened
+from ..api.results import SCHEMA_NORM  # noqa: F401 (re-exported)
+from .common import EXIT_OK, add_command, check_ell, out, param_str, scheme_arg, scheme_args
 EPILOG = ("examples:\n  subdivcert norm dfh --gamma 2 --ell 2 --exact      # 117/128 (DFH §3)\n"
           "  subdivcert norm clly:20 --param 3/10000000 --gamma 9 --ell 13\n"
           "Default: a certified enclosure [lo, hi] from a float pass with a proved error bound;\n"
@@ -24,52 +18,13 @@ def add_parser(sub) -> None:
 
 
 def run(args) -> int:
-    from .. import norms
+    from ..api import norm
 
     check_ell(args.ell)
     s = scheme_arg(args)
-    b = s.difference(args.gamma)
-    refuse_if_too_large(b, args.ell, args.exact)
-    tier = "exact"
-    if args.exact:
-        j, v = norms.argmax_class_exact(b, args.ell)
-        lo = hi = v
-        method, value = "exact", v
-        ltone = v < 1
-    else:
-        enc = norms.norm_enclosure(b, args.ell)
-        tier = "float64"
-        if enc.hi - enc.lo > REL_WIDTH * max(enc.hi, Fraction(1, 10 ** 300)) and hasattr(norms, "norm_enclosure_fixed"):
-            # float64's proved bound is too wide (cancellation): the fixed-point tier, intersected
-            f = norms.norm_enclosure_fixed(b, args.ell)
-            enc = norms.Enclosure(max(enc.lo, f.lo), min(enc.hi, f.hi), f.argmax)
-            tier = "fixed-point"
-        lo, hi, j, method, value = enc.lo, enc.hi, enc.argmax, "enclosure", None
-        ltone = enc.less_than_one()
-    rec = {
-        "schema": SCHEMA_NORM,
-        "scheme": scheme_record(s),
-        "param": param_str(args),
-        "gamma": args.gamma,
-        "ell": args.ell,
-        "method": method,
-        "tier": tier,
-        "norm": None if value is None else fmt_rational(value),
-        # outward-rounded to 17 significant digits: still a proved enclosure, and short
-        "enclosure": [fmt_rational(Fraction(fmt_decimal(lo, 17, "down"))), fmt_rational(Fraction(fmt_decimal(hi, 17, "up")))],
-        "lo_decimal": fmt_decimal(lo, 15, "down"),
-        "hi_decimal": fmt_decimal(hi, 15, "up"),
-        "less_than_one": ltone,
-        "argmax_class": j,
-    }
+    res = norm(s, args.gamma, args.ell, exact=args.exact)
     if args.json:
-        out(rec)
-        return EXIT_OK
-    name = f"N_{args.ell}(b_{args.gamma}) of {s.name}"
-    if value is not None:
-        print(f"{name} = {show_exact(value)}  (exact; maximal class j = {j} mod 2^{args.ell})")
+        out(res.to_json(param=param_str(args)))
     else:
-        print(f"{name} in [{rec['lo_decimal']}, {rec['hi_decimal']}]  (certified enclosure, {tier} tier; use --exact for the rational)")
-    verdict = {True: "< 1: C^%d certified" % args.gamma, False: ">= 1: not certified at this ell", None: "undecided by the enclosure (unknown); rerun with --exact"}[ltone]
-    print(f"N {verdict}")
+        print(res.text())
     return EXIT_OK

@@ -10,9 +10,8 @@ from __future__ import annotations
 import argparse
 import re
 import sys
-from fractions import Fraction
 
-from ..certificates import fmt_decimal, fmt_rational, json_text
+from ..certificates import fmt_rational, json_text
 from ..inputs import InputError, check_ell, parse_mask, parse_rational, parse_window, resolve  # noqa: F401 (re-exported)
 from ..inputs import check_norm_size as refuse_if_too_large  # noqa: F401
 
@@ -59,15 +58,27 @@ def scheme_arg(args):
     return s
 
 
+def progress_args(q) -> None:
+    """``--progress`` / ``--quiet``: progress bars (tqdm, stderr) are shown by default
+    when stderr is a terminal."""
+    q.add_argument("--progress", action="store_true", help="progress bars on stderr even when it is not a terminal")
+    q.add_argument("--quiet", action="store_true", help="nothing on stderr but errors (no progress)")
+
+
+def progress_enabled(args):
+    """True / False / None (= when stderr is a terminal) for :func:`subdivcert.progress.bar`."""
+    if getattr(args, "quiet", False):
+        return False
+    return True if getattr(args, "progress", False) else None
+
+
+def note(args, msg: str) -> None:
+    """A one-line note on stderr (suppressed by ``--quiet``)."""
+    if not getattr(args, "quiet", False):
+        print(msg, file=sys.stderr, flush=True)
+
+
 # ------------------------------------------------------------------ output
-def show_exact(q: Fraction) -> str:
-    """``p/q = decimal`` for the terminal; a long rational is abbreviated (``--json`` has it in full)."""
-    r = fmt_rational(q)
-    if len(r) <= 40:
-        return f"{r} = {fmt_decimal(q, 15)}" if q.denominator != 1 else r
-    return f"{fmt_decimal(q, 15, 'down' if q > 0 else 'up')}... (truncated; an exact rational with a {len(str(q.denominator))}-digit denominator; --json prints it)"
-
-
 def out(obj) -> None:
     """Write ``obj`` as the canonical JSON text on stdout."""
     sys.stdout.write(json_text(obj))
