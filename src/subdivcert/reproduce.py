@@ -33,6 +33,7 @@ class Context:
     executor: object = None
     progress: Callable[[str], None] = lambda msg: None
     written: list = field(default_factory=list)
+    bars: Optional[Callable] = None  # (total, desc) -> a progress bar (subdivcert.progress.bar); None: text lines
 
     def path(self, rel: str) -> Path:
         return self.out_dir / rel
@@ -55,15 +56,22 @@ class Context:
     def map(self, fn, items, label: Optional[str] = None):
         """Run ``fn`` over ``items`` (results in order) through the executor.
 
-        Long sweeps (20 items or more) report progress about every 10% on the
-        progress callback (stderr), which never touches the outputs.
+        Long sweeps (20 items or more) show a progress bar (``bars``) or report
+        about every 10% on the progress callback (stderr); neither touches the outputs.
         """
         items = list(items)
         n = len(items)
         it = (fn(x) for x in items) if self.executor is None else self.executor.map(fn, items)
+        label = label or getattr(fn, "__name__", "tasks").strip("_")
+        if self.bars is not None and n > 1:
+            out = []
+            with self.bars(n, label) as b:
+                for r in it:
+                    out.append(r)
+                    b.update()
+            return out
         if n < 20:
             return list(it)
-        label = label or getattr(fn, "__name__", "tasks").strip("_")
         step = max(1, n // 10)
         out = []
         for k, r in enumerate(it, 1):
@@ -86,8 +94,11 @@ def available_producers() -> list[str]:
     return out
 
 
-def run(out_dir, only: Optional[list[str]] = None, executor=None, progress=None) -> list[Claim]:
+def run(out_dir, only: Optional[list[str]] = None, executor=None, progress=None, bars=None) -> list[Claim]:
     """Regenerate everything (or ``only`` some producers) into ``out_dir``.
+
+    ``progress(msg)`` gets one line per stage; ``bars(total, desc)`` (optional)
+    makes a progress bar for each long sweep.  Both are display only.
 
     The claims ledger is rewritten from all claims of this run merged with the
     rows already in the ledger for papers that were not re-run.
@@ -95,7 +106,7 @@ def run(out_dir, only: Optional[list[str]] = None, executor=None, progress=None)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     progress = progress or (lambda msg: print(msg, file=sys.stderr, flush=True))
-    ctx = Context(out_dir, executor, progress)
+    ctx = Context(out_dir, executor, progress, bars=bars)
     names = only or available_producers()
     claims: list[Claim] = []
     for name in names:

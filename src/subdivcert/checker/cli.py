@@ -87,7 +87,9 @@ def _collect(dirs) -> tuple[list[Path], int]:
     return out, skipped
 
 
-def main(argv=None) -> int:
+def main(argv=None, progress=None) -> int:
+    """Run the checker on ``argv``; ``progress(i, n, path)`` (optional, display only)
+    is called before each file is re-proved."""
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = _parser().parse_args(argv)
@@ -119,7 +121,9 @@ def main(argv=None) -> int:
         print(f"sample: {len(paths)} of {n_all} certificate files (clly:L with L <= 4 and DFH files always included)")
     n_ok = n_fail = n_bad = 0
     hyps: list[str] = []
-    for p in paths:
+    for i, p in enumerate(paths):
+        if progress is not None:
+            progress(i, len(paths), p)
         try:
             res = check_file(p)
         except CertificateFormatError as e:
