@@ -98,7 +98,7 @@ def test_clly4_c2_degenerate_at_zero_checked():
     core = pytest.importorskip("subdivcert.checker.core")
     r = tension.certify_range(clly(4), 2, 13)
     (c,) = r.components
-    assert c.lower.type == "degenerate" and c.lower.t_out == 0 and c.lower.decimal() == "0"
+    assert c.lower.type == "degenerate" and c.lower.t_out == 0 and c.lower.decimal() == "open at 0"
     assert norms.norm_exact(clly(4).at(0).difference(2), 13) == 1
     assert core.check_certificate(r.record()).ok
 

@@ -555,8 +555,10 @@ class End:
         return d
 
     def decimal(self, digits: int = 12) -> str:
+        """The end for a claim's text: a decimal, or ``open at t0`` for a degenerate end
+        (the set is open at the exact t0, where ``N_l = 1``), never a bare ``0``."""
         if self.type == "degenerate":
-            return fmt_decimal(self.t_out, digits)
+            return f"open at {fmt_decimal(self.t_out, digits)}"
         if self.exact is not None:
             return fmt_decimal((self.exact.isolating[0] + self.exact.isolating[1]) / 2, digits)
         return fmt_decimal(self.t_in, digits)
