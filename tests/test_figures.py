@@ -64,5 +64,5 @@ def test_tight_w_estimate_brackets_published():
 
 def test_tightness_at_published_points():
     """DFH §4 table: T(0) = 0.093750 (= 3/32 exactly), T(1/128) = 0.022336."""
-    assert FG._tightness(Fraction(0)) == Fraction(3, 32)
-    assert abs(float(FG._tightness(Fraction(1, 128))) - 0.022336) < 5e-7
+    assert FG.tightness(Fraction(0)) == Fraction(3, 32)
+    assert abs(float(FG.tightness(Fraction(1, 128))) - 0.022336) < 5e-7

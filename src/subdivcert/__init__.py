@@ -12,24 +12,26 @@ The names below are imported on first use (PEP 562), so that
 __version__ = "0.1.0"
 
 _API = {name: "api" for name in (
-    "scheme", "family", "certify_smoothness", "norm", "omega_range", "holder", "check",
+    "scheme", "family", "certify_smoothness", "norm", "omega_range", "check",
     "Smoothness", "GammaTry", "Norm", "Range", "Component", "RangeEnd", "PointNorm", "AlgebraicNumber",
     "Holder", "CheckReport", "CheckItem")}
 _API.update({"Scheme": "schemes", "Family": "schemes", "SchemeError": "schemes", "InputError": "inputs"})
 
-__all__ = ["__version__", *_API]
+__all__ = ["__version__", "holder", *_API]
 
 
 def __getattr__(name):
+    import importlib
+
+    if name == "holder":  # the module subdivcert.holder, callable as the API function (see holder.py)
+        return importlib.import_module(".holder", __name__)
     mod = _API.get(name)
     if mod is None:
         raise AttributeError(f"module 'subdivcert' has no attribute {name!r}")
-    import importlib
-
     value = getattr(importlib.import_module(f".{mod}", __name__), name)
     globals()[name] = value
     return value
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_API))
+    return sorted(set(globals()) | set(_API) | {"holder"})

@@ -112,7 +112,7 @@ def _certified_phi(scheme, k: int, level: int = PHI_LEVEL):
 
 
 # ------------------------------------------------------------------ tight DFH scheme
-def _tightness(w: Fraction) -> Fraction:
+def tightness(w: Fraction) -> Fraction:
     """DFH §4: T(w) = (phi_w(-1/2) - 1)^2 + 2 sum_{i=1..3} phi_w(i - 1/2)^2, exact at rational w."""
     g = LF.values_exact(F.dfh_tension().at(w), 1)
     return (g.at(Fraction(-1, 2)) - 1) ** 2 + 2 * sum(g.at(Fraction(2 * i - 1, 2)) ** 2 for i in range(1, 4))
@@ -124,16 +124,16 @@ def tight_w_estimate(lo: float = 0.005, hi: float = 0.02, iters: int = 40) -> Fr
     r = (math.sqrt(5) - 1) / 2
     a, b = lo, hi
     c, d = b - r * (b - a), a + r * (b - a)
-    fc, fd = _tightness(q(c)), _tightness(q(d))
+    fc, fd = tightness(q(c)), tightness(q(d))
     for _ in range(iters):
         if fc < fd:
             b, d, fd = d, c, fc
             c = b - r * (b - a)
-            fc = _tightness(q(c))
+            fc = tightness(q(c))
         else:
             a, c, fc = c, d, fd
             d = a + r * (b - a)
-            fd = _tightness(q(d))
+            fd = tightness(q(d))
     return q((a + b) / 2)
 
 

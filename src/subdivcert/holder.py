@@ -100,6 +100,7 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+import sys
 from dataclasses import dataclass, field
 from fractions import Fraction
 from math import comb
@@ -785,3 +786,19 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
             lb = pl
             exact = ub.closed_form  # both bounds are the real number gamma - log2|lambda|
     return HolderResult(scheme, lb, ub, reason, exact)
+
+
+# ------------------------------------------------------------------ the API name
+class _CallableModule(type(sys.modules[__name__])):
+    """``subdivcert.holder`` is both this module and the API function
+    :func:`subdivcert.api.holder` (``sc.holder("dfh")``): the package attribute
+    ``subdivcert.holder`` is always this module once it is imported, so the
+    module itself is made callable instead of shadowing one with the other."""
+
+    def __call__(self, scheme, progress=False):
+        from .api import holder
+
+        return holder(scheme, progress=progress)
+
+
+sys.modules[__name__].__class__ = _CallableModule
