@@ -20,8 +20,10 @@ Exit codes (documented in README.md):
 Nothing here computes mathematics of its own: every number comes from the
 core modules (``norms``, ``smoothness``, ``reproduction``, ``tension``,
 ``holder``); the CLI parses, validates, dispatches and formats.  The
-``--json`` outputs are stable (their schemas are in README.md and pinned by
-``tests/test_json_schemas.py``); each carries a ``"schema"`` tag.
+``--json`` outputs are stable (their schemas are in docs/json.md and pinned by
+``tests/test_json_schemas.py``); each carries a ``"schema"`` tag.  The commands
+print the results of the Python API (:mod:`subdivcert.api`), imported when a
+command runs so that ``--help`` and ``--version`` start fast.
 """
 from __future__ import annotations
 
@@ -31,17 +33,11 @@ import signal
 import sys
 
 from . import cmd_analyze, cmd_check, cmd_holder, cmd_list, cmd_norm, cmd_range, cmd_reproduce
-from .cmd_analyze import SCHEMA_ANALYZE
-from .cmd_holder import SCHEMA_HOLDER
-from .cmd_list import SCHEMA_LIST
-from .cmd_norm import SCHEMA_NORM
-from .cmd_range import SCHEMA_RANGE
 from .common import (EXIT_FAIL, EXIT_OK, EXIT_SIGINT, EXIT_SIGTERM, EXIT_USAGE, FORMATTER, NEGATIVE_VALUE_RE,
                      Parser, Terminated, UsageError, parse_mask, parse_rational, parse_window, resolve)
 
 __all__ = ["main", "build_parser", "COMMANDS", "UsageError", "Terminated", "parse_rational", "parse_mask",
-           "parse_window", "resolve", "EXIT_OK", "EXIT_FAIL", "EXIT_USAGE", "EXIT_SIGINT", "EXIT_SIGTERM",
-           "SCHEMA_LIST", "SCHEMA_ANALYZE", "SCHEMA_NORM", "SCHEMA_RANGE", "SCHEMA_HOLDER"]
+           "parse_window", "resolve", "EXIT_OK", "EXIT_FAIL", "EXIT_USAGE", "EXIT_SIGINT", "EXIT_SIGTERM"]
 
 # in the order of `subdivcert --help`
 _MODULES = {"list": cmd_list, "analyze": cmd_analyze, "norm": cmd_norm, "range": cmd_range,

@@ -2,7 +2,6 @@
 certified smoothness of one scheme."""
 from __future__ import annotations
 
-from ..api.results import SCHEMA_ANALYZE  # noqa: F401 (re-exported)
 from .common import EXIT_OK, add_command, check_ell, out, param_str, scheme_arg, scheme_args
 EPILOG = ("examples:\n  subdivcert analyze dfh\n  subdivcert analyze clly:4 --param 1/32 --json\n"
           "  subdivcert analyze \"-1/16,0,9/16,1,9/16,0,-1/16\" --offset -3\n"

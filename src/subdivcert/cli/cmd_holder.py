@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import sys
 
-from ..api.results import SCHEMA_HOLDER  # noqa: F401 (re-exported)
 from .common import EXIT_FAIL, EXIT_OK, add_command, out, param_str, progress_args, progress_enabled, scheme_arg, scheme_args
 
 EPILOG = ("examples:\n  subdivcert holder dfh\n  subdivcert holder dfh2n:3 --json\n"

@@ -1,7 +1,6 @@
 """``subdivcert norm``: N_ell(b_gamma) as a certified enclosure or an exact rational."""
 from __future__ import annotations
 
-from ..api.results import SCHEMA_NORM  # noqa: F401 (re-exported)
 from .common import EXIT_OK, add_command, check_ell, out, param_str, scheme_arg, scheme_args
 EPILOG = ("examples:\n  subdivcert norm dfh --gamma 2 --ell 2 --exact      # 117/128 (DFH §3)\n"
           "  subdivcert norm clly:20 --param 3/10000000 --gamma 9 --ell 13\n"

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sys
 
-from ..api.ranges import SCHEMA_RANGE  # noqa: F401 (re-exported)
 from ..certificates import fmt_decimal
 from .common import (EXIT_FAIL, EXIT_OK, EXIT_USAGE, InputError, UsageError, add_command, check_ell, note, out, parse_mask,
                      parse_window, progress_args, progress_enabled, resolve)
