@@ -76,6 +76,9 @@ def family(spec, a1=None, offset: int = 0) -> Family:
     return obj
 
 
+_family_of = family  # omega_range's argument is named `family`
+
+
 def _scheme_of(s) -> Scheme:
     s = scheme(s) if not isinstance(s, Scheme) else s
     s.check_convergence_conditions()
@@ -214,7 +217,7 @@ def omega_range(family, gamma: int, ell: int = 13, window=None, jobs=None, execu
     """
     from .. import tension
 
-    fam = globals()["family"](family) if not isinstance(family, Family) else family
+    fam = family if isinstance(family, Family) else _family_of(family)
     fam.check_convergence_conditions()
     _gamma(gamma)
     check_ell(ell, "ell")

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass, field
+from functools import cached_property
 from decimal import Decimal, ROUND_FLOOR, localcontext
 from fractions import Fraction
 
@@ -84,17 +85,12 @@ class AlgebraicNumber:
     def degree(self) -> int:
         return len(self.poly) - 1
 
-    @property
+    @cached_property
     def index(self) -> int:
         """The root's place among the real roots of ``poly`` in increasing order
-        (0-based; SymPy's ``CRootOf`` index)."""
-        import sympy
-
-        t = sympy.Symbol("t")
-        P = sympy.Poly(sum(sympy.Integer(c) * t ** k for k, c in enumerate(self.poly)), t)
-        lo = sympy.Rational(self.lo.numerator, self.lo.denominator)
-        below = P.count_roots(None, lo)  # roots <= lo (lo is not a root unless lo == hi)
-        return below - 1 if _eval(self.poly, self.lo) == 0 else below
+        (0-based; SymPy's ``CRootOf`` index), by an exact Sturm count below ``lo``."""
+        below = sturm_count_below(self.poly, self.lo)  # distinct real roots < lo
+        return below
 
     @property
     def id(self) -> str:
@@ -189,6 +185,29 @@ class AlgebraicNumber:
         return {"defining_poly": [str(c) for c in self.poly], "coefficient_order": COEFFICIENT_ORDER,
                 "degree": self.degree, "id": self.id, "isolating": [str(self.lo), str(self.hi)],
                 "decimal": decimal if decimal is not None else self.decimal(20).rstrip("…")}
+
+
+def sturm_count_below(poly, x: Fraction) -> int:
+    """The number of distinct real roots of ``poly`` (ascending integer
+    coefficients) that are ``< x``: Sturm's theorem, exact over Q (flint)."""
+    import flint
+
+    p = flint.fmpq_poly([int(c) for c in poly])
+    chain = [p, p.derivative()]
+    while chain[-1].degree() > 0:
+        r = chain[-2] % chain[-1]
+        if r == 0:
+            break
+        chain.append(-r)
+
+    def changes(signs):
+        signs = [s for s in signs if s != 0]
+        return sum(1 for a, b in zip(signs, signs[1:]) if a != b)
+
+    xq = flint.fmpq(x.numerator, x.denominator)
+    at_x = [_sign(Fraction(int(v.p), int(v.q))) for v in (q(xq) for q in chain)]
+    at_minus_inf = [_sign(int(q.coeffs()[-1].p)) * (-1) ** q.degree() if q.degree() >= 0 else 0 for q in chain]
+    return changes(at_minus_inf) - changes(at_x)
 
 
 def short_id(poly, index: int) -> str:
