@@ -120,7 +120,7 @@ def test_api_refuses_divergent_masks(call):
     (lambda: sc.certify_smoothness("dfh", ell_max=0), "ell_max"),
     (lambda: sc.norm("dfh", -1, 2), "gamma"),
     (lambda: sc.omega_range("dgl", 1, window=("1/4", "1/8")), "empty window"),
-    (lambda: sc.omega_range("dgl", 1, jobs=2), "pending"),
+    (lambda: sc.omega_range("dgl", 1, jobs=0), "jobs must be"),
     (lambda: sc.check("/nonexistent/file.json"), "cannot read"),
 ], ids=["param-on-scheme", "family-without-param", "float-param", "empty-mask", "ell0", "gamma<0", "window", "jobs", "check-path"])
 def test_api_bad_input_is_one_line(call, match):
@@ -160,6 +160,14 @@ def test_check_reproves_api_results_and_files(tmp_path):
     bad["components"][0]["cover"][0][2] = "1/100"  # a bound no Taylor bound can meet
     rep = sc.check(bad)
     assert not rep.ok and rep.failed
+
+
+def test_omega_range_jobs_do_not_change_the_result():
+    """The API splits the window as `subdivcert range` does (tension.PIECES pieces), so
+    jobs and executors change only the wall time."""
+    serial = sc.omega_range("dfh-tension", 2, ell=2)
+    parallel = sc.omega_range("dfh-tension", 2, ell=2, jobs=2)
+    assert json.dumps(parallel.to_json(), sort_keys=True) == json.dumps(serial.to_json(), sort_keys=True)
 
 
 def test_family_from_masks_and_point_ranges():

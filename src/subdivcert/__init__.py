@@ -9,6 +9,13 @@ Smoothness(dfh is C^2: N_2(b_2) = 117/128 < 1)
 The names below are imported on first use (PEP 562), so that
 ``python -m subdivcert.checker`` still needs nothing but the standard library.
 """
+import os as _os
+
+# One BLAS thread per process (set before numpy is first imported): the engine's matrix
+# products are small enough that threads only contend on shared cores, parallelism comes
+# from worker processes (``--jobs``), and one thread keeps float results reproducible.
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    _os.environ.setdefault(_v, "1")
 __version__ = "0.1.0"
 
 _API = {name: "api" for name in (

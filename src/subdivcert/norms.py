@@ -114,10 +114,38 @@ def class_sums_exact(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LI
 
 
 def norm_exact(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Fraction:
-    """``N_l(b)`` exactly.  Anchor: DFH eq. (1), ``N_1(b_2) = 9/8``, ``N_2(b_2) = 117/128``."""
+    """``N_l(b)`` exactly.  Anchor: DFH eq. (1), ``N_1(b_2) = 9/8``, ``N_2(b_2) = 117/128``.
+
+    Two exact methods (the choice is a speed choice only): the full FLINT integer product of
+    ``b^[l]`` for small problems, and for large ones (l >= 9) :func:`norm_exact_by_classes`."""
+    if ell >= 9 and len(b.coeffs()) >= 8:
+        return norm_exact_by_classes(b, ell)
     _check_memory(b, ell, True, memory_limit)
     Dl, C, e = iterated_integer_coeffs(b, ell)
     return Fraction(max(_class_sums_int(C, e, ell)), Dl)
+
+
+def norm_exact_by_classes(b: Laurent, ell: int) -> Fraction:
+    """``N_l(b)`` exactly from a certified enclosure of every class sum and the exact sums of
+    the few classes that can be the maximum.
+
+    Proof: the split product (:mod:`subdivcert.splitprod`) gives ``lo_j <= S_j <= hi_j`` for
+    every class; a class with ``hi_j < max_i lo_i`` is below the maximum, so
+    ``N_l = max_{j in C} S_j`` with ``C = {j : hi_j >= max_i lo_i}``, and each ``S_j`` is computed
+    exactly (integer transition-matrix recursion of one class, :mod:`subdivcert.tension.problem`).
+    """
+    from . import splitprod
+    from .tension.problem import Problem
+
+    prob = Problem(b, Laurent.zero(), ell)
+    D, E = splitprod.taylor_split(prob.B0, prob.B1, prob.D, ell, Fraction(0))
+    lo, hi = splitprod.class_sums_bounds(D, E, prob.e, ell)
+    floor_ = float(lo.max())
+    cands = [int(j) for j in np.nonzero(hi >= floor_)[0]]
+    if len(cands) > 64:  # a flat maximum: the full product is cheaper than many classes
+        Dl, C, e = iterated_integer_coeffs(b, ell)
+        return Fraction(max(_class_sums_int(C, e, ell)), Dl)
+    return max(prob.classes(j).value_abs(Fraction(0)) for j in cands)
 
 
 def argmax_class_exact(b: Laurent, ell: int) -> tuple[int, Fraction]:
@@ -136,10 +164,15 @@ def iterated_float(bf: np.ndarray, ell: int) -> np.ndarray:
     """Float coefficients of ``b^[l]`` (lowest exponent first) by
     ``c_l(z) = b(z) c_{l-1}(z^2)``.  An estimate on its own; see :func:`norm_enclosure`."""
     c = np.ones(1)
+    m = len(bf)
+    ev, od = bf[0::2], bf[1::2]
     for _ in range(ell):
-        up = np.zeros(2 * len(c) - 1)
-        up[::2] = c
-        c = np.convolve(up, bf)
+        # conv(upsample_2(c), b) interleaves conv(c, b_even) and conv(c, b_odd): same sums, half the work
+        out = np.zeros(2 * len(c) + m - 2)
+        out[0::2] = np.convolve(c, ev)
+        if m > 1:
+            out[1::2] = np.convolve(c, od)
+        c = out
     return c
 
 
@@ -200,6 +233,24 @@ def norm_enclosure(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMI
     hi = (Smax + cP * Tmax / (1 - gk)) / (1 - gk) + slack
     lo = Fraction(float(S[jmax])) / (1 + gk) - cP * Fraction(float(T[jmax])) / (1 - gk) ** 2 - slack
     return Enclosure(_round_dyadic(max(lo, Fraction(0)), up=False), _round_dyadic(hi, up=True), jmax)
+
+
+def norm_enclosure_split(b: Laurent, ell: int, memory_limit: int = DEFAULT_MEMORY_LIMIT) -> Enclosure:
+    """Certified ``[lo, hi]`` containing ``N_l(b)`` from the split product (:mod:`subdivcert.splitprod`):
+    exact FLINT partial products and one float64 matrix product with a proved bound.  The tight
+    fast tier where the float64 recursion is too wide (CLLY S_20, gamma = 9: width ~1e-13
+    instead of 8e-3)."""
+    from . import splitprod
+
+    _check_memory(b, ell, False, memory_limit)
+    D, ints = b.integer_form()
+    zero = [0] * len(ints)
+    Dm, E = splitprod.taylor_split(ints, zero, D, ell, Fraction(0))
+    lo, hi = splitprod.class_sums_bounds(Dm, E, iterated_offset(b, ell), ell)
+    j = int(np.argmax(hi))
+    slack = UNDERFLOW_SLACK * len(Dm)
+    return Enclosure(_round_dyadic(max(Fraction(float(lo.max())) - slack, Fraction(0)), up=False),
+                     _round_dyadic(Fraction(float(hi.max())) + slack, up=True), j)
 
 
 def _round_dyadic(x: Fraction, up: bool, bits: int = 64) -> Fraction:
@@ -281,7 +332,7 @@ def norm_certified_less_than_one(b: Laurent, ell: int) -> tuple[bool, Fraction, 
     (value is N_l exactly) or ``"enclosure"`` (value is the proved upper bound
     when deciding True, the proved lower bound when deciding False).
     """
-    for tier in (norm_enclosure, norm_enclosure_fixed):
+    for tier in (norm_enclosure, norm_enclosure_split):
         enc = tier(b, ell)
         dec = enc.less_than_one()
         if dec is True:

@@ -11,7 +11,6 @@ question is "unknown", never "no".
 """
 from __future__ import annotations
 
-import inspect
 from fractions import Fraction
 from pathlib import Path
 
@@ -199,10 +198,12 @@ def omega_range(family, gamma: int, ell: int = 13, window=None, jobs=None, execu
 
     ``window``: None (a window proved to contain the whole set), a pair of exact
     rationals, or ``"a,b"``.  ``progress``: True for a tqdm bar (a widget in
-    Jupyter), or a callable receiving ``tension.RangeProgress``.  ``jobs`` /
-    ``executor``: parallel evaluation, passed to the engine once it accepts them
-    (issue 12, item 2, pending); until then ``jobs > 1`` or an executor raises
-    InputError.  ``max_evals``: the engine's evaluation budget (default 600).
+    Jupyter), or a callable receiving ``tension.RangeProgress``.  The window is
+    certified in ``tension.PIECES`` sub-windows, as by ``subdivcert range``;
+    ``jobs=N`` runs them in N local processes, ``executor=`` on any
+    ``concurrent.futures`` executor (or ``tension.dask_executor(address)``).  The
+    result does not depend on either.  ``max_evals``: the engine's evaluation
+    budget per piece (default ``tension.MAX_EVALS``).
 
     >>> import subdivcert as sc
     >>> r = sc.omega_range("dfh-tension", gamma=2, ell=2)
@@ -235,22 +236,26 @@ def omega_range(family, gamma: int, ell: int = 13, window=None, jobs=None, execu
     kwargs = {}
     if max_evals is not None:
         kwargs["max_evals"] = int(max_evals)
-    params = inspect.signature(tension.certify_range).parameters
-    if executor is not None or (jobs is not None and jobs != 1):
-        if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
-            raise InputError(f"jobs must be an integer >= 1 (got {jobs!r})")
-        if "executor" not in params and "jobs" not in params:
-            raise InputError("parallel omega_range (jobs > 1 or executor=) is pending: this tension engine runs serially "
-                             "(issue 12, item 2); use jobs=None")
-        if executor is not None:
-            kwargs["executor"] = executor
-        if jobs is not None and "jobs" in params:
-            kwargs["jobs"] = jobs
+    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1):
+        raise InputError(f"jobs must be an integer >= 1 (got {jobs!r})")
+    if pts is None:
+        # always the same split (tension.PIECES sub-windows): the result does not depend on jobs/executor,
+        # and equals `subdivcert range`'s
+        kwargs["pieces"] = tension.PIECES
+    own = None
+    if executor is None and jobs is not None and jobs > 1 and pts is None:
+        from concurrent.futures import ProcessPoolExecutor
+
+        from ..workers import pool_initializer
+
+        executor = own = ProcessPoolExecutor(jobs, initializer=pool_initializer)
     cb, close = _range_progress(progress, fam, gamma)
     try:
-        res = tension.certify_range(fam, gamma, ell, window, progress=cb, **kwargs)
+        res = tension.certify_range(fam, gamma, ell, window, progress=cb, executor=executor, **kwargs)
     finally:
         close()
+        if own is not None:
+            own.shutdown(wait=True, cancel_futures=True)
     return Range.from_engine(fam, res, window)
 
 

@@ -3,6 +3,7 @@ checker (``subdivcert.checker``, standard library only).  Options this parser
 does not know are passed to the checker unchanged."""
 from __future__ import annotations
 
+import inspect
 import os
 import sys
 
@@ -46,7 +47,8 @@ def run(args, extra) -> int:
     if args.quiet and _checker_knows("--quiet"):
         argv.append("--quiet")
     enabled = progress_enabled(args)
-    if enabled is False or (enabled is None and not sys.stderr.isatty()):
+    if (enabled is False or (enabled is None and not sys.stderr.isatty())
+            or "progress" not in inspect.signature(checker_main).parameters):
         return int(checker_main(argv) or 0)
     return _with_bar(checker_main, argv)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from ..certificates import fmt_decimal
-from .common import (EXIT_FAIL, EXIT_OK, EXIT_USAGE, InputError, UsageError, add_command, check_ell, note, out, parse_mask,
+from .common import (EXIT_FAIL, EXIT_OK, EXIT_USAGE, UsageError, add_command, check_ell, note, out, parse_mask,
                      parse_window, progress_args, progress_enabled, resolve)
 from .executors import executor
 EPILOG = ("examples:\n  subdivcert range dgl --gamma 1 --ell 6 --window 0,1/4\n"
@@ -27,8 +27,8 @@ def add_parser(sub) -> None:
     a.add_argument("--ell", type=int, default=None, metavar="L", help="ell of the norm (default 13)")
     a.add_argument("--window", metavar="a,b", help="search window (default: the engine's, proved to contain the whole set)")
     a.add_argument("--jobs", type=int, default=1, metavar="N",
-                   help="local worker processes, used when the engine accepts an executor (one range runs serially otherwise; a note says so)")
-    a.add_argument("--dask", metavar="ADDRESS", help="an existing Dask scheduler, same condition as --jobs")
+                   help="local worker processes for the window's pieces (default 1); the output does not depend on it")
+    a.add_argument("--dask", metavar="ADDRESS", help="run the pieces on an existing Dask scheduler instead")
     a.add_argument("--json", action="store_true", help="machine-readable output (schema subdivcert-range/2, docs/json.md)")
     progress_args(a)
 
@@ -71,13 +71,8 @@ def run(args) -> int:
     try:
         with FractionBar(f"{fam.name} C^{args.gamma}", enabled=progress_enabled(args)) as bar:
             cb = lambda ev: bar.update_to(ev.fraction, f"{ev.leaves} leaves, {ev.evals}/{ev.max_evals} evaluations")  # noqa: E731
-            try:
-                res = omega_range(fam, args.gamma, ell, window, jobs=args.jobs, executor=ex, progress=cb)
-            except InputError as e:
-                if ex is None or "pending" not in str(e):
-                    raise
-                note(args, "subdivcert range: note: this tension engine runs serially (no executor parameter)")
-                res = omega_range(fam, args.gamma, ell, window, progress=cb)
+            # always the same split (tension.PIECES sub-windows): the output does not depend on --jobs/--dask
+            res = omega_range(fam, args.gamma, ell, window, executor=ex, progress=cb)
     except BaseException:
         abort()
         raise
