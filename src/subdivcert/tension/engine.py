@@ -481,16 +481,16 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
         cuts = [wlo + (whi - wlo) * k / P for k in range(P + 1)]
         tasks = [((family.name, family.a0, family.a1, family.param), gamma, ell, (cuts[k], cuts[k + 1]), exact_ends, max_evals)
                  for k in range(P)]
+        results: list[RangeResult] = []
         if executor is not None:
-            results = []
             for k, r in enumerate(executor.map(_piece_task, tasks)):  # in order, as the pieces finish
                 results.append(r)
                 if progress is not None:
-                    progress(RangeProgress(frec["name"], gamma, (k + 1) / P, k + 1, P - k - 1,
-                                           sum(sum(v for k_, v in x.stats.items() if k_ in _TICKED) for x in results),
-                                           max_evals * P))
+                    progress(RangeProgress(frec["name"], gamma, (k + 1) / P, _leaves(results), P - k - 1,
+                                           _ticks(results), max_evals * P))
         else:
-            results = [_piece_task(t, _piece_progress(progress, k, P)) for k, t in enumerate(tasks)]
+            for k, t in enumerate(tasks):
+                results.append(_piece_task(t, _piece_progress(progress, k, P, results, max_evals * P)))
         return stitch(results, frec, gamma, ell, (wlo, whi))
     eng = Engine(prob, (wlo, whi), max_evals, progress, exact_ends)
     eng.run(frec["name"], gamma)
@@ -504,11 +504,22 @@ def _piece_task(args, progress=None) -> RangeResult:
                          progress=progress)
 
 
-def _piece_progress(progress, k: int, P: int):
-    """Piece ``k`` of ``P`` reports its progress as a share of the whole window (display only)."""
+def _ticks(results) -> int:
+    return sum(v for r in results for k, v in r.stats.items() if k in _TICKED)
+
+
+def _leaves(results) -> int:
+    return sum(len(r.components) + len(r.outside) for r in results)
+
+
+def _piece_progress(progress, k: int, P: int, done: list, budget: int):
+    """Piece ``k`` of ``P`` reports its progress as a share of the whole window, its counts
+    added to those of the ``done`` pieces (display only)."""
     if progress is None:
         return None
-    return lambda ev: progress(ev._replace(fraction=(k + ev.fraction) / P, pending=ev.pending + P - k - 1))
+    evals, leaves = _ticks(done), _leaves(done)
+    return lambda ev: progress(ev._replace(fraction=(k + ev.fraction) / P, leaves=leaves + ev.leaves,
+                                           pending=ev.pending + P - k - 1, evals=evals + ev.evals, max_evals=budget))
 
 
 def stitch(results: list[RangeResult], frec: dict, gamma: int, ell: int, window) -> RangeResult:
