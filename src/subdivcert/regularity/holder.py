@@ -249,20 +249,24 @@ def _statements(lb: Optional[LowerBound], ub: Optional[UpperBound], exact: Optio
 
 
 def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int = 2, polytope: bool = True,
-                  max_vertices: Optional[int] = None) -> HolderResult:
+                  max_vertices: Optional[int] = None, progress=None) -> HolderResult:
     """Certified ``lower <= alpha <= upper`` (module docstring for the theorems and conditions).
 
     The upper bound is tried at the lower bound's gamma (where ``C^gamma`` is certified) and at
     ``gamma - 1``, with the candidate words of the reduced system's search; the smaller certified
-    value is kept.  ``None`` fields are "unknown".
+    value is kept.  ``None`` fields are "unknown".  ``progress(stage)`` (optional, display only)
+    is called at each stage.
     """
     if not isinstance(scheme, Scheme):
         raise SchemeError("holder_bounds needs a Scheme (for a family use family.at(t))")
     scheme.check_convergence_conditions()
+    tick = progress or (lambda stage: None)
+    tick("lower bound (norms)")
     lb_norm = lower_bound(scheme, ell_max)
     lb = lb_norm
     pstatus, preason = "not tried", ""
     if polytope:
+        tick("invariant polytope")
         kw = {} if max_vertices is None else {"max_vertices": max_vertices}
         plb, pres = polytope_lower(scheme, **kw)
         pstatus, preason = pres.status, pres.reason
@@ -278,6 +282,7 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
     for g in (lb.gamma, lb.gamma - 1):
         if g < 0:
             continue
+        tick(f"upper bound at gamma = {g} (spectral radii)")
         u, why = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma), words=words)
         if u is not None and (ub is None or u.value < ub.value):
             ub, reason = u, why

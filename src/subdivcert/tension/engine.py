@@ -438,6 +438,7 @@ def _short_between(a: Fraction, b: Fraction, x: Fraction) -> Fraction:
     return (lo + hi) / 2
 
 
+_TICKED = ("float_evals", "point_enclosures", "stores", "store_bounds")  # the stats that count toward max_evals
 PIECES = 4  # sub-windows of a split run (``pieces=`` / ``executor=``): fixed, so the result does not depend on jobs
 
 
@@ -480,17 +481,45 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
         cuts = [wlo + (whi - wlo) * k / P for k in range(P + 1)]
         tasks = [((family.name, family.a0, family.a1, family.param), gamma, ell, (cuts[k], cuts[k + 1]), exact_ends, max_evals)
                  for k in range(P)]
-        results = list(executor.map(_piece_task, tasks)) if executor is not None else [_piece_task(t) for t in tasks]
+        results: list[RangeResult] = []
+        if executor is not None:
+            for k, r in enumerate(executor.map(_piece_task, tasks)):  # in order, as the pieces finish
+                results.append(r)
+                if progress is not None:
+                    progress(RangeProgress(frec["name"], gamma, (k + 1) / P, _leaves(results), P - k - 1,
+                                           _ticks(results), max_evals * P))
+        else:
+            for k, t in enumerate(tasks):
+                results.append(_piece_task(t, _piece_progress(progress, k, P, results, max_evals * P)))
         return stitch(results, frec, gamma, ell, (wlo, whi))
     eng = Engine(prob, (wlo, whi), max_evals, progress, exact_ends)
     eng.run(frec["name"], gamma)
     return eng.result(frec, gamma, ell)
 
 
-def _piece_task(args) -> RangeResult:
+def _piece_task(args, progress=None) -> RangeResult:
     """Top-level (picklable) task of a split run: one sub-window."""
     (name, a0, a1, param), gamma, ell, window, exact_ends, max_evals = args
-    return certify_range(Family(name, a0, a1, param), gamma, ell, window, exact_ends=exact_ends, max_evals=max_evals)
+    return certify_range(Family(name, a0, a1, param), gamma, ell, window, exact_ends=exact_ends, max_evals=max_evals,
+                         progress=progress)
+
+
+def _ticks(results) -> int:
+    return sum(v for r in results for k, v in r.stats.items() if k in _TICKED)
+
+
+def _leaves(results) -> int:
+    return sum(len(r.components) + len(r.outside) for r in results)
+
+
+def _piece_progress(progress, k: int, P: int, done: list, budget: int):
+    """Piece ``k`` of ``P`` reports its progress as a share of the whole window, its counts
+    added to those of the ``done`` pieces (display only)."""
+    if progress is None:
+        return None
+    evals, leaves = _ticks(done), _leaves(done)
+    return lambda ev: progress(ev._replace(fraction=(k + ev.fraction) / P, leaves=leaves + ev.leaves,
+                                           pending=ev.pending + P - k - 1, evals=evals + ev.evals, max_evals=budget))
 
 
 def stitch(results: list[RangeResult], frec: dict, gamma: int, ell: int, window) -> RangeResult:
