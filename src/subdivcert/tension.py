@@ -569,7 +569,8 @@ class RangeResult:
     family: dict  # family_record
     gamma: int
     ell: int
-    kind: str  # 'interval' | 'point' | 'empty' | 'unknown' (budget exhausted: no certificate)
+    kind: str  # 'interval' | 'point' | 'empty' (whole window proved outside) | 'unknown' (budget exhausted, or
+    #            undecided pieces and no component: a range certificate claiming nothing inside)
     window: Optional[tuple[Fraction, Fraction]] = None
     components: list[Component] = field(default_factory=list)
     outside: list[tuple[Fraction, Fraction, Fraction]] = field(default_factory=list)
@@ -603,7 +604,7 @@ class RangeResult:
         comps = [c.record() for c in self.components]
         desc = "; ".join(f"({c.lower.decimal()}, {c.upper.decimal()})" for c in self.components)
         if self.kind == "unknown":
-            desc = (desc + "; " if desc else "") + "INCOMPLETE: " + self.reason
+            desc = (desc + "; " if desc else "no proved component; ") + "INCOMPLETE: " + self.reason
         base.update({"kind": "range", "ell": self.ell, "window": [fmt_rational(self.window[0]), fmt_rational(self.window[1])],
                      "components": comps,
                      "outside": [[fmt_rational(a), fmt_rational(b), fmt_rational(c)] for a, b, c in self.outside],
@@ -945,8 +946,14 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
         res.kind = "unknown"
         res.reason = (f"evaluation budget ({max_evals} all-class bounds) exhausted: the float enclosures are too coarse here "
                       "(cancellation in b_gamma^[l]); nothing is claimed about the undecided parts")
+    elif any(x.status != "out" for x in leaves):
+        # some piece is neither in a component nor proved outside: "empty" would be a false verdict
+        if not res.components:
+            res.kind = "unknown"
+            res.reason = (f"{len(res.undecided)} undecided piece(s) and no component: the window is not proved outside "
+                          "(nothing is claimed about the undecided pieces)")
     elif not res.components:
-        res.kind = "empty"
+        res.kind = "empty"  # every leaf is proved outside: the outside list covers the window
         res.reason = "norm"
     return res
 
