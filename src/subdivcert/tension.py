@@ -519,7 +519,7 @@ class ExactEndpoint:
 
 @dataclass
 class End:
-    type: str  # 'bracket' | 'degenerate' (open at t0 = t_out, exact) | 'window'
+    type: str  # 'bracket' | 'degenerate' (open at t0 = t_out, exact) | 'window' | 'unresolved' (internal: never recorded)
     t_in: Fraction
     t_out: Fraction
     out_reason: str = "norm"
@@ -928,7 +928,12 @@ def certify_range(family: Family, gamma: int, ell: int, window=None, *, progress
         cover = [(x.lo, x.hi, _short_bound(x.bound)) for x in leaves[i:k + 1]]
         lower = _make_end(prob, leaves, i, -1, wlo, whi, exact_ends)
         upper = _make_end(prob, leaves, k, +1, wlo, whi, exact_ends)
-        res.components.append(Component(cover, lower, upper))
+        if "unresolved" in (lower.type, upper.type):
+            # an end that cannot be bracketed within the rule: the run is not certified as a component
+            for x in leaves[i:k + 1]:
+                x.status = "undecided"
+        else:
+            res.components.append(Component(cover, lower, upper))
         i = k + 1
     # outside list: merge consecutive outside leaves (keep per-leaf bounds: min)
     for x in leaves:
@@ -991,24 +996,29 @@ def _make_end(prob: _Problem, leaves, idx: int, direction: int, wlo, whi, exact_
     if not hot:
         est = prob.float_classes(t_out)
         hot.update(int(j) for j in np.nonzero(est >= est.max() - 1e-6)[0][:HOTMAX])
-    # prove N(t_out) >= 1 exactly by a class sum
-    proved = False
-    for j in sorted(hot, key=lambda j: -float(prob.classes(j).value_abs(t_out))):
-        if prob.classes(j).value_abs(t_out) >= 1:
-            proved = True
-            break
-    if not proved:
-        if norms.norm_exact(prob.at(t_out), prob.ell) >= 1:
-            proved = True
-    # a leaf boundary t0 of the undecided run with N_l(t0) = 1 exactly (nearest first): try the one-sided
-    # argument, which makes the component open at t0 exactly (e.g. Chaikin at w = 0 in the DFH family)
-    for t0 in [x.lo if direction < 0 else x.hi for x in run]:
+    # a leaf boundary t0 of the undecided run with N_l(t0) = 1 exactly (the simplest rational of the run
+    # first, then nearest first): try the one-sided argument, which makes the component open at t0 exactly
+    # (e.g. Chaikin at w = 0 in the DFH family)
+    t0s = [x.lo if direction < 0 else x.hi for x in run]
+    if run:
+        t0s = [_simplest_between(min(t_in, t_out), max(t_in, t_out))] + t0s
+    for t0 in t0s:
+        if t0 == t_in:
+            continue
         if max(prob.classes(j).value_abs(t0) for j in hot) == 1 and norms.norm_exact(prob.at(t0), prob.ell) == 1:
             if _degenerate_ok(prob, t0, abs(t_in - t0), 1 if direction < 0 else -1):
                 return End("degenerate", t_in, t0, "norm")
-            break
-    if not proved or abs(t_out - t_in) > _tol(t_in):
-        return End("bracket", t_in, t_out, "norm", None, reason="outside point not proved: end not resolved")
+            if t0 != t0s[0] or not run:
+                break
+    # the outside point: by construction within the checker's width rule |t_out - t_in| <= 1e-12 max(1, |t_in|)
+    # and inside the window, with N_l(t_out) >= 1 proved exactly; else the end is unresolved (no certificate)
+    tol = _tol(t_in)
+    cands = [t_out] + [x.lo if direction < 0 else x.hi for x in reversed(run)] + [t_in + direction * tol]
+    cands = [t for t in dict.fromkeys(cands) if t != t_in and abs(t - t_in) <= tol and wlo <= t <= whi]
+    t_out = next((t for t in cands if _proved_outside(prob, t, hot)), None)
+    if t_out is None:
+        return End("unresolved", t_in, t_in, "norm", None, reason="no point within 1e-12 max(1, |t|) of the cover "
+                   "proved outside: end not resolved")
     end = End("bracket", t_in, t_out, "norm")
     if exact_ends:
         try:
@@ -1020,6 +1030,26 @@ def _make_end(prob: _Problem, leaves, idx: int, direction: int, wlo, whi, exact_
     else:
         end.reason = "exact layer skipped on request"
     return end
+
+
+def _proved_outside(prob: _Problem, t: Fraction, hot) -> bool:
+    """``N_l(b_gamma(t)) >= 1`` proved exactly (a class sum at the rational t, the hot classes first)."""
+    for j in sorted(hot, key=lambda j: -float(prob.classes(j).value_abs(t))):
+        if prob.classes(j).value_abs(t) >= 1:
+            return True
+    return norms.norm_exact(prob.at(t), prob.ell) >= 1
+
+
+def _simplest_between(a: Fraction, b: Fraction) -> Fraction:
+    """The rational with the smallest denominator in ``[a, b]`` (``a <= b``; continued fractions)."""
+    if a <= 0 <= b:
+        return Fraction(0)
+    if b < 0:
+        return -_simplest_between(-b, -a)
+    fl = math.floor(a)
+    if fl == a or fl + 1 <= b:
+        return Fraction(fl) if fl == a else Fraction(fl + 1)
+    return fl + 1 / _simplest_between(1 / (b - fl), 1 / (a - fl))
 
 
 def _degenerate_ok(prob: _Problem, t0: Fraction, r: Fraction, side: int, max_hot: int = 4 * HOTMAX) -> bool:
