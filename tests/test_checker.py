@@ -154,11 +154,17 @@ def test_reject_changed_ell_and_gamma():
 
 def test_offset_change_of_a_scheme_keeps_the_claim_true():
     """N_l is invariant under b -> z^k b, so a shifted mask is a shifted scheme with the same
-    norm: the checker accepts it (the claim stays true).  In a family, shifting one part
-    changes the family and is rejected (see test_range_reject_family_offset)."""
+    norm: the checker accepts it (the claim stays true) when it is not called by a registry
+    name; under the name ``dfh`` it is rejected, since the name binds the mask with its offset
+    (issue 14 finding 1).  In a family, shifting one part changes the family and is rejected
+    (see test_range_reject_family_offset)."""
     rec = _dfh_record()
     rec["scheme"]["offset"] += 1
-    assert check_certificate(rec).ok
+    res = check_certificate(rec)
+    assert not res.ok and "does not match the mask" in res.reasons[0]
+    rec["scheme"]["name"] = "user"
+    res = check_certificate(rec)
+    assert res.ok and res.claim.startswith("the mask [-5/128, -7/128, 35/128") and "dfh" not in res.claim
 
 
 def test_reject_edited_mask_file(tmp_path):
@@ -173,6 +179,7 @@ def test_reject_edited_mask_file(tmp_path):
 def test_reject_sum_rule():
     """a(1) != 2 (e.g. the mask halved): the norm is smaller but the theorem does not apply."""
     rec = _dfh_record()
+    rec["scheme"]["name"] = "user"  # the halved mask is not dfh (the name binds the mask)
     rec["scheme"]["mask"] = [str(F(c) / 2) for c in rec["scheme"]["mask"]]
     b = families.dfh_four_point().difference(2) * F(1, 2)
     rec["norm"] = str(norms.norm_exact(b, 2))

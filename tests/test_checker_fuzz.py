@@ -230,8 +230,12 @@ def test_looser_cover_bound_still_below_one_is_accepted():
 
 
 def test_shifted_scheme_is_accepted_and_true():
+    """A shifted mask keeps its norm; under the registry name it is no longer ``dfh`` (the name
+    binds the mask, issue 14 finding 1), so it is accepted only without a registry name."""
     rec = copy.deepcopy(base()["dfh-smoothness"])
     rec["scheme"]["offset"] -= 3
+    assert not check_certificate(rec).ok
+    rec["scheme"]["name"] = "user"
     assert check_certificate(rec).ok and _scheme_claim_true(rec)
 
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 
-from . import parse, symbol, tpoly
+from . import names, parse, symbol, tpoly
 from .cover import CoverVerifier
 from .expansion import DifferenceFamily, class_rows
 from .result import CertificateFormatError, CheckResult, Reject
@@ -49,19 +49,37 @@ def _gamma_ell(obj) -> tuple[int, int]:
     return g, ell
 
 
-def _scheme(obj):
+def _scheme(obj, out: CheckResult):
+    """``(display name, mask)``: a registry name is re-derived and must match the mask exactly
+    (:mod:`.names`); any other name is not used, the claim shows the mask itself."""
     rec = parse.field(obj, "scheme")
-    return parse.name(rec, "scheme"), parse.laurent(rec, "scheme")
+    given, a = parse.name(rec, "scheme"), parse.laurent(rec, "scheme")
+    nm = names.identify_scheme(given, a)
+    if nm is None:
+        nm = names.mask_text(a)
+        out.checked.append(f"the name {given!r} is not a registry name: the claim names the mask")
+    else:
+        out.checked.append(f"the name {nm} re-derived from its construction: equal to the mask exactly")
+    out.name = nm
+    return nm, a
 
 
-def _family(obj):
+def _family(obj, out: CheckResult):
+    """``(display name, param, a0, a1)``, the name checked as in :func:`_scheme`."""
     rec = parse.field(obj, "family")
-    nm = parse.name(rec, "family")
+    given = parse.name(rec, "family")
     prm = rec.get("param", "t") if isinstance(rec, dict) else "t"
-    if not isinstance(prm, str):
-        raise CertificateFormatError("family.param: expected a string")
+    if not isinstance(prm, str) or not prm.isidentifier() or len(prm) > 20:
+        raise CertificateFormatError("family.param: expected a short identifier")
     a0 = parse.laurent(parse.field(rec, "a0", "family"), "family.a0")
     a1 = parse.laurent(parse.field(rec, "a1", "family"), "family.a1")
+    nm = names.identify_family(given, prm, a0, a1)
+    if nm is None:
+        nm = names.family_text(prm, a0, a1)
+        out.checked.append(f"the name {given!r} is not a registry family name: the claim names the masks")
+    else:
+        out.checked.append(f"the name {nm} re-derived from its construction: a0 and a1 equal exactly")
+    out.name = nm
     return nm, prm, a0, a1
 
 
@@ -94,9 +112,8 @@ def _sum_rule_family(a0, a1, out: CheckResult) -> None:
 
 # ------------------------------------------------------------ norm-like
 def _norm_of_scheme(obj, out: CheckResult, smooth: bool) -> None:
-    nm, a = _scheme(obj)
+    nm, a = _scheme(obj, out)
     gamma, ell = _gamma_ell(obj)
-    out.name = nm
     norm = parse.rational(obj["norm"], "norm") if "norm" in obj or not smooth else None
     bound = parse.rational(obj["bound"], "bound") if smooth and "bound" in obj else None
     if smooth and norm is None and bound is None:
@@ -157,8 +174,7 @@ def _unique_divisibility_point(R0, R1):
 
 
 def check_point(obj, out):
-    nm, prm, a0, a1 = _family(obj)
-    out.name = nm
+    nm, prm, a0, a1 = _family(obj, out)
     gamma, ell = _gamma_ell(obj)
     t = parse.rational(parse.field(obj, "t"), "t")
     norm = parse.rational(parse.field(obj, "norm"), "norm")
@@ -454,8 +470,7 @@ def _check_degenerate(fam, ver, t0, r, sigma, which, out, ell):
 
 
 def check_range(obj, out):
-    nm, prm, a0, a1 = _family(obj)
-    out.name = nm
+    nm, prm, a0, a1 = _family(obj, out)
     gamma, ell = _gamma_ell(obj)
     window = _window(obj)
     b0, b1 = _family_difference(a0, a1, gamma)
@@ -508,8 +523,7 @@ def check_range(obj, out):
 
 
 def check_empty(obj, out):
-    nm, prm, a0, a1 = _family(obj)
-    out.name = nm
+    nm, prm, a0, a1 = _family(obj, out)
     gamma, ell = _gamma_ell(obj)
     reason = obj.get("reason", "norm")
     if reason == "divisibility":
