@@ -506,7 +506,7 @@ def check_range(obj, out):
         if prev_outer is not None and not prev_outer <= lo_out:
             raise Reject(f"components[{ci}] is not after components[{ci - 1}] (unsorted or overlapping)")
         prev_outer = hi_out
-        descs.append(f"from {lo_desc} to {hi_desc}")
+        descs.append((lo_desc, hi_desc))
     outside = _triples(obj.get("outside", []), "outside")
     _check_outside(ver, outside, window, out, prm)
     has_exact = any(isinstance(c, dict) and any(isinstance(c.get(w), dict) and "exact" in c[w] for w in ("lower", "upper"))
@@ -516,9 +516,18 @@ def check_range(obj, out):
         out.claim = f"{nm}, C^{gamma} at l = {ell}: a range certificate with no component (nothing claimed inside)"
         return
     und = obj.get("undecided") or []
+    n_cut = sum(d.endswith("(window)") for c in descs for d in c)
+    n_end = 2 * len(descs)
+    if n_cut == 0:
+        ends = f"the ends are maximal (just outside, N_{ell} >= 1)"
+    elif n_cut == n_end:
+        ends = "every end is a cut by the window (not claimed maximal: the set may continue beyond the window)"
+    else:
+        ends = (f"the {n_end - n_cut} end(s) not marked (window) are maximal (just outside, N_{ell} >= 1); "
+                f"the {n_cut} marked (window) are cuts by the window, not claimed maximal")
     out.claim = (f"{nm}: N_{ell}(b_{gamma}({prm})) < 1, hence C^{gamma}, for {prm} in each of {len(comps)} component(s) "
-                 f"inside the window [{window[0]}, {window[1]}]: " + "; ".join(descs)
-                 + f" ({ncov} cover intervals); the ends are maximal (just outside, N_{ell} >= 1)"
+                 f"inside the window [{window[0]}, {window[1]}]: " + "; ".join(f"from {a} to {b}" for a, b in descs)
+                 + f" ({ncov} cover intervals); {ends}"
                  + (f"; {len(und) if isinstance(und, list) else '?'} undecided pieces are not claimed" if und else ""))
 
 
