@@ -26,7 +26,7 @@ import pytest
 import sympy
 
 from subdivcert import families, norms
-from subdivcert.certificates import FORMAT, family_record, json_text, scheme_record
+from subdivcert.certificates import FORMAT, family_record, json_text, scheme_record, write_manifest
 from subdivcert.checker import CertificateFormatError, check_certificate, check_file, main, sample
 from subdivcert.smoothness import certify
 
@@ -244,12 +244,13 @@ def test_main_prints_claims_and_hypotheses(tmp_path, capsys):
     d.mkdir(parents=True)
     (d / "dfh.json").write_text(json_text(_dfh_record()))
     (d / "chaikin.json").write_text(json_text(certify(families.chaikin(), 1).record()))
-    (tmp_path / "gen" / "MANIFEST.json").write_text(json.dumps({"format": "subdivcert-manifest/1", "files": {}}))
-    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: skipped under --all
+    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: listed as such
+    write_manifest(tmp_path / "gen", non_certificates=["table.json"])
     assert main(["--all", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
-    assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: Dyn 1992" in out
-    assert "2 re-proved, 0 not re-proved, 0 unreadable" in out
+    assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: [1] [2]" in out
+    assert out.count("Dyn 1992 Thm 3.4") == 1  # the shared hypotheses once per run (issue 12 item 5)
+    assert "2 re-proved, 0 not re-proved, 0 unreadable, 0 tree problem(s)" in out
     bad = _dfh_record()
     bad["norm"] = "1/2"
     (d / "zz_bad.json").write_text(json_text(bad))

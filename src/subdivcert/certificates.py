@@ -137,16 +137,40 @@ def tool_versions() -> dict:
     }
 
 
-def write_manifest(out_dir) -> Path:
-    """``MANIFEST.json``: sha256 of every file under ``out_dir`` (sorted), tool versions."""
+MANIFEST_FORMAT = "subdivcert-manifest/2"
+
+
+def write_manifest(out_dir, non_certificates=(), producers=None) -> Path:
+    """``MANIFEST.json`` (format ``subdivcert-manifest/2``, ``docs/certificates.md``): sha256 of every
+    file under ``out_dir`` (sorted; the manifest itself excepted), the JSON files that are not
+    certificates, the files each producer wrote, and the tool versions.  Written atomically."""
     out_dir = Path(out_dir)
     files = {}
     for p in sorted(out_dir.rglob("*")):
-        if p.is_file() and p.name != "MANIFEST.json" and not p.name.startswith("."):
+        if p.is_file() and p.name != "MANIFEST.json":
             files[p.relative_to(out_dir).as_posix()] = sha256_file(p)
     path = out_dir / "MANIFEST.json"
-    atomic_write_text(path, json_text({"format": "subdivcert-manifest/1", "files": files, "tools": tool_versions()}))
+    obj = {"format": MANIFEST_FORMAT, "files": files, "non_certificates": sorted(set(non_certificates) & set(files)),
+           "tools": tool_versions()}
+    if producers is not None:
+        obj["producers"] = {k: sorted(v) for k, v in sorted(producers.items())}
+    atomic_write_text(path, json_text(obj))
     return path
+
+
+def read_manifest(out_dir):
+    """The manifest dict of ``out_dir`` (formats /1 and /2), None if there is none; ValueError if unreadable."""
+    path = Path(out_dir) / "MANIFEST.json"
+    if not path.exists():
+        return None
+    try:
+        obj = json.loads(path.read_text("utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise ValueError(f"unreadable MANIFEST.json ({type(e).__name__})") from None
+    if not isinstance(obj, dict) or obj.get("format") not in ("subdivcert-manifest/1", MANIFEST_FORMAT) \
+            or not isinstance(obj.get("files"), dict):
+        raise ValueError("MANIFEST.json is not a subdivcert manifest")
+    return obj
 
 
 def scheme_record(scheme) -> dict:

@@ -594,26 +594,21 @@ def cmd_reproduce(args) -> int:
 # ------------------------------------------------------------------- check
 def cmd_check(args, extra) -> int:
     try:
-        from .checker import main as checker_main
+        from .checker.cli import run as checker_run
     except ImportError as e:
         print(f"subdivcert check: the checker (subdivcert.checker) is not available in this build: {e}", file=sys.stderr)
         return EXIT_FAIL
-    argv = list(args.paths)
-    if args.all:
-        argv += ["--all", args.all]
-    if args.sample is not None:
-        if args.sample < 1:
-            raise UsageError(f"--sample must be >= 1 (got {args.sample})")
-        argv += ["--sample", str(args.sample)]
-    argv += extra
-    if not argv:
-        raise UsageError("give certificate files, --all DIR or --sample N")
+    if extra:
+        raise UsageError(f"unrecognized arguments: {' '.join(extra)}")
+    if args.sample is not None and args.sample < 1:
+        raise UsageError(f"--sample must be >= 1 (got {args.sample})")
+    if not (args.paths or args.all or args.claims or args.sample is not None):
+        raise UsageError("give certificate files, a directory, --all DIR, --claims CSV or --sample N")
     for p in args.paths:
         if not os.path.exists(p):
             print(f"subdivcert check: cannot read {p}: no such file", file=sys.stderr)
             return EXIT_USAGE
-    rc = checker_main(argv)
-    return int(rc or 0)
+    return int(checker_run(args, "subdivcert check") or 0)
 
 
 # -------------------------------------------------------------------- main
@@ -637,9 +632,12 @@ EPILOGS = {
     "reproduce": ("examples:\n  subdivcert reproduce --jobs 2             # what `make reproduce-tables` runs\n"
                   "  subdivcert reproduce --only core --out /tmp/gen\n"
                   "Interrupting (Ctrl-C / SIGTERM) leaves every file either old or new; rerun to complete."),
-    "check": ("examples:\n  subdivcert check generated/certificates/core/dfh_C2.json\n"
-              "  subdivcert check --all generated\n  subdivcert check --sample 20 --all generated\n"
-              "Exit 0: every certificate re-proved; 1: some failed; 2: unreadable input."),
+    "check": ("examples:\n  subdivcert check generated/certificates/core/dfh_C2.json --verbose\n"
+              "  subdivcert check generated            # = --all generated: manifest, every file, claims.csv\n"
+              "  subdivcert check --sample 20 --all generated --quiet\n"
+              "  subdivcert check --claims generated/claims.csv   # ledger rows vs certificates, no re-proof\n"
+              "Exit 0: every certificate re-proved and every file accounted for; 1: something failed (named);\n"
+              "2: bad arguments or an unreadable certificate file given as PATH."),
 }
 
 
@@ -698,9 +696,9 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--dask", metavar="ADDRESS", help="run the tasks on an existing Dask scheduler instead")
 
     a = add("check", "re-prove certificate files with the independent checker")
-    a.add_argument("paths", nargs="*", metavar="PATH")
-    a.add_argument("--all", metavar="DIR", help="every certificate under DIR")
-    a.add_argument("--sample", type=int, metavar="N", help="a deterministic sample of N certificates")
+    from .checker.cli import add_arguments as checker_arguments
+
+    checker_arguments(a)
     return p
 
 
@@ -744,10 +742,7 @@ def main(argv=None) -> int:
     cmd = "subdivcert"
     try:
         parser = build_parser()
-        if argv[:1] == ["check"]:
-            args, extra = parser.parse_known_args(argv)
-        else:
-            args, extra = parser.parse_args(argv), []
+        args, extra = parser.parse_args(argv), []
         cmd = f"subdivcert {args.cmd}"
         if args.cmd == "check":
             return cmd_check(args, extra)
@@ -760,18 +755,31 @@ def main(argv=None) -> int:
     except NormTooLarge as e:
         print(f"{cmd}: refused: {_one_line(e)}", file=sys.stderr)
         return EXIT_USAGE
+    except UnicodeEncodeError as e:  # an environment problem, not bad input
+        print(f"{cmd}: environment error: the output encoding ({e.encoding}) cannot represent the result; "
+              "set PYTHONIOENCODING=utf-8", file=sys.stderr)
+        return EXIT_FAIL
     except (SchemeError, NotDivisible, ValueError, ZeroDivisionError, OverflowError) as e:
         if debug:
             raise
         print(f"{cmd}: error: {_one_line(e)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        print(f"{cmd}: interrupted (SIGINT); files already written are complete, rerun to finish", file=sys.stderr)
+        print(f"{cmd}: interrupted (SIGINT)" + ("; files already written are complete, rerun to finish"
+                                                if cmd == "subdivcert reproduce" else "; nothing was written"), file=sys.stderr)
         return EXIT_SIGINT
     except Terminated:
-        print(f"{cmd}: terminated (SIGTERM); files already written are complete, rerun to finish", file=sys.stderr)
+        wrote = cmd == "subdivcert reproduce"
+        print(f"{cmd}: terminated (SIGTERM)" + ("; files already written are complete, rerun to finish" if wrote else
+                                                 "; nothing was written"), file=sys.stderr)
         return EXIT_SIGTERM
     except BrokenPipeError:
+        return EXIT_FAIL
+    except OSError as e:  # an environment problem (permissions, disk): one line, exit 1
+        if debug:
+            raise
+        print(f"{cmd}: environment error: {e.strerror or type(e).__name__}"
+              + (f": {e.filename}" if getattr(e, "filename", None) else ""), file=sys.stderr)
         return EXIT_FAIL
     except Exception as e:  # an internal error: one line, exit 1
         if debug:

@@ -167,6 +167,11 @@ def _row_task(args):
         cd = {}
         for side, e in (("lower", c.lower), ("upper", c.upper)):
             cd[side] = e.t_out if e.exact is None else (e.exact.isolating[0] + e.exact.isolating[1]) / 2
+            # a value on the inside of the end and within its 20-digit truncation: printed ends are
+            # rounded from it toward the inside, so they follow from the certificate (check --claims)
+            cd[side + "_inner"] = e.t_in if e.type != "degenerate" else e.t_out
+            if e.exact is not None:
+                cd[side + "_inner"] = Fraction(e.exact.decimal)
             cd[side + "_in"] = e.t_in
             cd[side + "_out"] = e.t_out
             if e.exact is not None:
@@ -218,6 +223,14 @@ def _dec(x: Optional[Fraction], d: int = 12) -> str:
     return "" if x is None else fmt_decimal(x, d)
 
 
+def _end_dec(c: dict, side: str, d: int = 12) -> str:
+    """A component end printed to d digits *truncated toward the inside* (lower up, upper down), from a
+    value proved inside (the certificate's t_in, degenerate t0, or the exact end's 20-digit decimal):
+    the printed range then follows from the certificate (docs/certificates.md, the claims ledger)."""
+    x = c.get(side + "_inner", c[side])
+    return fmt_decimal(x, d, "up" if side == "lower" else "down")
+
+
 def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
     from .. import norms
     from ..families import bspline, clly, clly_sign, deslauriers_dubuc, dfh_four_point
@@ -266,13 +279,13 @@ def produce(ctx, Ls=range(1, 21)) -> list[Claim]:
                 kind = "point-not-inside"
         elif kind == "interval":
             c = comps[0]
-            lower, upper = _dec(c["lower"]), _dec(c["upper"])
+            lower, upper = _end_dec(c, "lower"), _end_dec(c, "upper")
             lex, uex = c.get("lower_exact", ""), c.get("upper_exact", "")
             for side in ("lower", "upper"):
                 if c.get(side + "_note"):
                     note.append(f"{side}: {c[side + '_note']}")
             if len(comps) > 1:
-                note.append(f"{len(comps)} components: " + "; ".join(f"({_dec(x['lower'])}, {_dec(x['upper'])})" for x in comps))
+                note.append(f"{len(comps)} components: " + "; ".join(f"({_end_dec(x, 'lower')}, {_end_dec(x, 'upper')})" for x in comps))
         if kind == "unknown":
             comps = []
         if summ["undecided"] and kind != "unknown":
@@ -377,7 +390,7 @@ def _table4_tex(res_by, Ls) -> str:
                     row.append(f"${fmt_rational(t)}$" if inside else "--")
                 elif summ["kind"] == "interval":
                     c = summ["components"][0]
-                    row.append(f"{fmt_decimal(c['lower'], 8)}, {fmt_decimal(c['upper'], 8)}")
+                    row.append(f"{_end_dec(c, 'lower', 8)}, {_end_dec(c, 'upper', 8)}")
                 else:
                     row.append("--")
             rows.append(row)
@@ -451,8 +464,8 @@ def _table1(ctx, res_by, Ls) -> list[Claim]:
                 dig_hi = len(TABLE1_RANGES[L][2].split(".")[1])
                 ok = abs(c["lower"] - plo) <= Fraction(1, 10 ** dig_lo) and abs(c["upper"] - phi) <= Fraction(1, 10 ** dig_hi)
                 st = "reproduced" if ok else "differs"
-                ourtxt = f"C^{g}, {_dec(c['lower'], 8)} < omega < {_dec(c['upper'], 8)}"
-                rows.append([L, g, TABLE1_RANGES[L][1], TABLE1_RANGES[L][2], _dec(c["lower"], 8), _dec(c["upper"], 8), st])
+                ourtxt = f"C^{g}, {_end_dec(c, 'lower', 8)} < omega < {_end_dec(c, 'upper', 8)}"
+                rows.append([L, g, TABLE1_RANGES[L][1], TABLE1_RANGES[L][2], _end_dec(c, "lower", 8), _end_dec(c, "upper", 8), st])
             else:
                 ourtxt, st = "not certified", "differs"
                 rows.append([L, g, TABLE1_RANGES[L][1], TABLE1_RANGES[L][2], "", "", st])
@@ -501,7 +514,7 @@ def _table2(ctx, res_by, dd) -> list[Claim]:
         rows.append([L, pdd, g_dd, ps, g_s, g4, st, flag])
         claims.append(Claim(PAPER, f"T2-L{L:02d}", "Table 2, p. 355", f"max smoothness: DD {L}-point vs S_{L} (l <= 13)",
                             f"DD C^{pdd}, S_L C^{ps}", f"DD C^{g_dd} (l = {l_dd}), S_L C^{g_s}", st,
-                            f"certificates/clly2006/S{L}_C{g_s}.json", flag))
+                            f"certificates/clly2006/S{L}_C{g_s}.json; certificates/core/dd_{L}_C{g_dd}.json", flag))
     ctx.write_text("clly2006_table2.csv", csv_text(["L", "DD_published", "DD_certified", "SL_published", "SL_certified",
                                                      "SL_table4_max", "status", "flag"], rows))
     ctx.write_text("clly2006_table2.tex", latex_table(["$L$", "DD (paper)", "DD (ours)", "$S_L$ (paper)", "$S_L$ (ours)", "Table 4 max"],
@@ -583,9 +596,10 @@ def _theorem2(res_by, dd) -> list[Claim]:
             continue
         comp = [c for c in rs[1]["components"] if c["lower"] < 0 < c["upper"]]
         if comp:
-            w0 = min(-comp[0]["lower"], comp[0]["upper"])
+            c = comp[0]
+            w0 = min(-c.get("lower_inner", c["lower"]), c.get("upper_inner", c["upper"]))  # proved inside
             out.append(Claim(PAPER, f"Thm2-L{L:02d}", "Theorem 2, p. 356", f"S_{L} keeps the DD smoothness C^{g} for |omega| < omega_0",
-                             "exists omega_0 > 0", f"omega_0 = {fmt_decimal(w0, 12)} (certified, l = 13)", "reproduced",
+                             "exists omega_0 > 0", f"omega_0 = {fmt_decimal(w0, 12, 'down')} (certified, l = 13)", "reproduced",
                              f"certificates/clly2006/S{L}_C{g}.json"))
         else:
             out.append(Claim(PAPER, f"Thm2-L{L:02d}", "Theorem 2, p. 356", f"S_{L} keeps the DD smoothness C^{g} for |omega| < omega_0",

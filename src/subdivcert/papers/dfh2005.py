@@ -638,14 +638,18 @@ def _c2_range(ctx, add, fam, rows, end2, shared):
     if lmin is not None:
         ctx.write_json(_cert_path("tension_w1_48_C2"), _smooth_cert(s48, 2, lmin, dict(nl)[lmin],
                                                                   f"DFH eq. (6) at w = 1/48 is C^2: N_{lmin}(b_2) = {dict(nl)[lmin]} < 1"))
+    if lmin is not None and lmin > 1:  # the ledger row also says N_(lmin-1) >= 1: its own certificate
+        ctx.write_json(_cert_path(f"tension_w1_48_N{lmin - 1}"), _norm_cert(s48, 2, lmin - 1, dict(nl)[lmin - 1],
+                                                                         f"DFH eq. (6) at w = 1/48: N_{lmin - 1}(b_2) = {dict(nl)[lmin - 1]}"))
     _write_table(ctx, "dfh2005_w1_48_norms", ["ell", "N_ell_exact", "N_ell_decimal", "less_than_one"],
                  [[ell, fmt_rational(v), fmt_decimal(v, 12), v < 1] for ell, v in nl],
                  "DFH eq. (6) at w = 1/48: exact N_l(b_2), l = 1..13.",
                  tex_header=["l", "N_l (12 digits)", "< 1"], tex_rows=[[ell, fmt_decimal(v, 12), "yes" if v < 1 else "no"] for ell, v in nl])
     add(Claim(PAPER, "w1_48-min-ell", "§4", "at w = 1/48 the C^2 proof needs l = 12 (\"l up to 12\")", "l up to 12",
-              f"minimal l = {lmin}: N_{lmin} = {fmt_decimal(dict(nl)[lmin], 12)}; N_{lmin - 1} = {fmt_decimal(dict(nl)[lmin - 1], 12)} >= 1" if lmin else "not certified with l <= 13",
+              f"minimal l = {lmin}: N_{lmin} = {fmt_decimal(dict(nl)[lmin], 12)} < 1; N_{lmin - 1} = {fmt_decimal(dict(nl)[lmin - 1], 12)} >= 1" if lmin else "not certified with l <= 13",
               "reproduced" if lmin == 12 else ("improved" if lmin is not None and lmin < 12 else "differs"),
-              _cert_path("tension_w1_48_C2") if lmin else "dfh2005_w1_48_norms.csv"))
+              (_cert_path("tension_w1_48_C2") + (f"; {_cert_path(f'tension_w1_48_N{lmin - 1}')}" if lmin > 1 else "")) if lmin else "dfh2005_w1_48_norms.csv",
+              "every N_l for l < 12: dfh2005_w1_48_norms.csv (exact rationals)" if lmin else ""))
     tension = _tension_available()
     if tension is None:
         add(Claim(PAPER, "C2-range", "§4", "C^2 for every w in (0, 1/48], by l up to 12", "(0, 1/48]", "tension engine not available in this build",
@@ -680,6 +684,8 @@ def _c2_range(ctx, add, fam, rows, end2, shared):
         if len(r.components) == 1:
             c = r.components[0]
             ups[ell] = (c.lower.t_in, c.upper.t_in)  # proved: N_l < 1 on [lower.t_in, upper.t_in]
+            if c.upper.exact is not None:  # the exact end's 20-digit decimal, truncated toward the inside
+                ups[ell] = (c.lower.t_in, max(c.upper.t_in, Fraction(c.upper.exact.decimal)))
     need = []
     prev = None
     for ell in sorted(ups):
@@ -692,12 +698,13 @@ def _c2_range(ctx, add, fam, rows, end2, shared):
     covering = [ell for ell in sorted(ups) if ell <= 12 and ups[ell][0] < e2f and ups[ell][1] >= wq]
     nested = all(ups[a][1] <= ups[b][1] for a, b in zip(sorted(ups), sorted(ups)[1:]))
     add(Claim(PAPER, "C2-range", "§4", "C^2 for every w in (0, 1/48], by l up to 12", "(0, 1/48], l <= 12",
-              (f"proved: (0, {fmt_decimal(ups[covering[0]][1], 12, 'down')}] by l = {covering[0]} alone (cover certificate from "
-               f"{fmt_decimal(ups[covering[0]][0], 3)} with a degenerate end at 0: N_l(b_2(0)) = 1 and the class sums decrease); "
-               f"independently (0, (sqrt 6-1)/80) by l = 2 (exact analysis and certificate); the ranges are nested in l: {nested}") if covering else "not covered",
+              f"proved: C^2 for w in (0, {fmt_decimal(ups[covering[0]][1], 12, 'down')}] (l = {covering[0]})" if covering else "not covered",
               "reproduced" if covering and covering[0] == 12 else ("improved" if covering else "differs"),
               _cert_path(f"tension_C2_l{covering[0]}") if covering else "dfh2005_c2_range.csv",
-              "whole-interval proof: rigorous Taylor/ball bounds of N_l on every cover interval (checker re-proves); near w -> 0 the exact l = 2 analysis"))
+              (f"by l = {covering[0]} alone: a cover certificate from {fmt_decimal(ups[covering[0]][0], 3)} with a degenerate end at 0 "
+               f"(N_l(b_2(0)) = 1 and the class sums decrease); independently (0, (sqrt 6-1)/80) by l = 2 (exact analysis and "
+               f"certificate); the ranges are nested in l: {nested}; " if covering else "")
+              + "whole-interval proof: rigorous Taylor/ball bounds of N_l on every cover interval (checker re-proves); near w -> 0 the exact l = 2 analysis"))
     for ell in sorted(ups):
         rows.append([f"C2_range_l{ell}_upper", fmt_decimal(ups[ell][1], 15, "down")])
     best = max(ups[ell][1] for ell in ups)
@@ -1004,16 +1011,18 @@ def _comparisons(ctx, add):
         ctx.write_json(_cert_path("dd4_C1"), c1.record())
     add(Claim(PAPER, "dd4-classical", "§1", "the classical four-point scheme (DGL w = 1/16) is C^1, has approximation order 4 and support [-3, 3]",
               "C^1; order 4; support [-3, 3]",
-              f"C^1 (N_{c1.ell}(b_1) = {c1.norm}) and not C^2 (Hölder upper bound 2, boundary eigenvalue argument); reproduction degree {rd}; "
-              f"support [{dd4.support[0]}, {dd4.support[1]}]" if c1 else "C^1 not certified",
-              "reproduced" if c1 is not None and rd == 3 and dd4.support == (-3, 3) and not_c2 else "differs", _cert_path("dd4_C1")))
+              f"C^1 (N_{c1.ell}(b_1) = {c1.norm})" if c1 else "C^1 not certified",
+              "reproduced" if c1 is not None and rd == 3 and dd4.support == (-3, 3) and not_c2 else "differs", _cert_path("dd4_C1"),
+              f"not C^2 (Hölder upper bound 2, boundary eigenvalue argument); reproduction degree {rd}; "
+              f"support [{dd4.support[0]}, {dd4.support[1]}] (subdivcert.holder, reproduction; not part of the certificate)"))
     ch = chaikin()
     cc = certify_smoothness(ch, 1, 4)
     if cc is not None:
         ctx.write_json(_cert_path("chaikin_C1"), cc.record())
     add(Claim(PAPER, "chaikin-C1", "§4", "Chaikin's scheme generates a C^1 quadratic spline", "C^1",
-              f"C^1 (N_{cc.ell}(b_1) = {cc.norm}); the mask is (1+z)^3/4 shifted: the quadratic B-spline" if cc else "not certified",
-              "reproduced" if cc is not None and ch.symbol == Laurent.one_plus_z(3).shift(-2) * Fraction(1, 4) else "differs", _cert_path("chaikin_C1")))
+              f"C^1 (N_{cc.ell}(b_1) = {cc.norm})" if cc else "not certified",
+              "reproduced" if cc is not None and ch.symbol == Laurent.one_plus_z(3).shift(-2) * Fraction(1, 4) else "differs", _cert_path("chaikin_C1"),
+              "the mask is (1+z)^3/4 shifted: the quadratic B-spline (exact equality of symbols)"))
     sizes = [(n, dfh_2n_point(n).support, deslauriers_dubuc(n).support) for n in range(1, 11)]
     ok = all(a[1] - a[0] == 4 * n - 1 and b[1] - b[0] == 4 * n - 2 for n, a, b in sizes)
     add(Claim(PAPER, "support-sizes", "§6", "support size 4n - 1 (DFH 2n-point) vs 4n - 2 (DD 2n-point)", "4n-1 vs 4n-2",
@@ -1114,8 +1123,10 @@ def _sec5(ctx, add, shared=None):
                   "; the printed 1 is a valid but weak lower bound: the quadratic B-spline is C^1 with Lipschitz derivative, exponent exactly 2" if n == 1 else ""),
               "unverifiable": "printed value lies strictly inside our certified interval [lower, upper]: consistent, not proved by norms with l <= 16",
               "differs": "printed lower bound exceeds our certified upper bound"}[status]
+        # the Hölder interval comes from the norms *and* spectral radii (subdivcert.holder): the row cites the table;
+        # the norm lower bound's certificate is named in the evidence
         add(Claim(PAPER, f"RH-n{n}", "§5, table", f"Hölder regularity lower bound R_H of the {2 * n}-point scheme", pub, ours, status,
-                  _cert_path(certname) if ext is None else f"dfh2005_holder.csv#n={n}", ev + f"; lower ({lo.method}): gamma={lo.gamma}, l={lo.ell}; norms l<=16: {fmt_decimal(l16.value, 5, 'down')}; upper: "
+                  f"dfh2005_holder.csv#n={n}", ev + f"; norm certificate {_cert_path(certname)}; lower ({lo.method}): gamma={lo.gamma}, l={lo.ell}; norms l<=16: {fmt_decimal(l16.value, 5, 'down')}; upper: "
                   + (f"gamma={up.gamma}, word {''.join(map(str, up.word))}" if up else hb.upper_reason)))
         k = lo.gamma
         # not C^(k+1): a certified upper bound below k+1, or the boundary argument at k+1 (which excludes C^(k+1) itself)
@@ -1124,8 +1135,8 @@ def _sec5(ctx, add, shared=None):
                   f"C^{k}" + ((f" and not C^{k + 1} (upper bound {fmt_decimal(up.value, 6, 'up')} < {k + 1})" if up.value < k + 1 else
                               f" and not C^{k + 1} (boundary eigenvalue argument: phi^({k}) is not C^1)") if exact_class else ""),
                   ("improved" if exact_class else "reproduced") if k == int(pv) or (n == 1 and k == 1) else ("improved" if k > int(pv) else "differs"),
-                  _cert_path(certname), "C^k: N_l(b_k) < 1 (certificate); not C^(k+1): the certified Hölder upper bound is below k+1 — beyond the paper, which gives lower bounds only"
-                  if exact_class else ""))
+                  f"dfh2005_holder.csv#n={n}", f"C^k: N_l(b_k) < 1 ({_cert_path(certname)}); not C^(k+1): the certified Hölder upper bound is below k+1 — beyond the paper, which gives lower bounds only"
+                  if exact_class else f"C^k: N_l(b_k) < 1 ({_cert_path(certname)})"))
         rows.append([n, s.support[0], s.support[1], r["rd"], str(r["tau"]), r["mask_ok"], f"{fo:.4f}", k, exact_class])
         hrows.append([n, pub, fmt_rational(lo.value), fmt_decimal(lo.value, 6, "down"), lo.method, fmt_decimal(l16.value, 6, "down"), l16.gamma, l16.ell, fmt_rational(l16.norm_bound),
                       fmt_decimal(ext.value, 6, "down") if ext else "", ext.ell if ext else "",

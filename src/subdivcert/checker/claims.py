@@ -1,0 +1,414 @@
+"""``check --claims claims.csv``: tie every ledger row that names a certificate to it (standard library only).
+
+The rule (``docs/certificates.md``, "The claims ledger"):
+
+* A row is *tied* when its ``certificate`` cell names one or more files ``certificates/**.json``
+  (separated by ``;``, an ``#anchor`` is dropped).  Every named file must exist beside the
+  ledger and be a certificate; its name is re-derived (:mod:`.names`).  Under ``--all`` it must
+  also have been re-proved in the same run; alone, ``--claims`` ties the rows to the files'
+  contents and the re-proof is ``--all``'s job on the same files.
+* The ``ours`` cell is split into clauses at top-level ``,``, ``;`` and `` and ``.  In each
+  clause every statement of the forms below is tied to *one* named certificate (the same one
+  for the whole clause, so "DD C^0 (l = 1), S_L C^2" binds each clause to its own file), and
+  after removing them no digit may remain (an untied number is "more than the certificate").
+* The ``statement`` cell (the paper's claim) binds the subject: ``S_k`` needs a named ``clly:k``
+  certificate, ``C^k`` one with gamma = k, ``(l = k)`` one with ell = k.
+
+Statements tied in ``ours`` (``NUM``: an integer, ``p/q`` or a decimal; a decimal's unit ``u``
+is its last printed digit, an integer or ``p/q`` is exact, ``u = 0``):
+
+* ``C^k``: some named certificate proves C^gamma with gamma >= k (smoothness; a point inside;
+  a range with a component);
+* ``C^k not certified``: a named certificate with gamma = k proves nothing inside (a point
+  outside, kind empty, or a range without components);
+* ``l = k``: a named certificate with ell = k;
+* ``N_k(...) = NUM`` or ``N_k = NUM``, optionally followed by ``< 1`` or ``>= 1`` (and a clause
+  that is a bare NUM): a named certificate with ell = k (any ell for a bare NUM) whose exact norm
+  is NUM (``u = 0``) or within ``u/2`` of it (rounded to nearest), and compares with 1 as stated;
+* ``P = q`` (P = omega, w or t; q exact): a point certificate, inside, at t = q;
+* ``A < P < B`` (``<=`` for a closed end), ``(A, B)``, ``(A, B]``, ``[A, B)``, ``[A, B]``: a
+  component of a named range certificate contains the interval (each printed end is on the
+  inside of the proved end: *truncated toward the inside*), and each printed end is within
+  ``u`` of the true end (it is maximal to its digits): the true end is proved (an exact root,
+  a degenerate end, or a bracket whose outer point is within ``u``), never a window cut;
+* ``P_0 = d``: the interval ``(-d, d)`` lies in a component and ``d`` is within ``u`` of the
+  nearer end (Theorem 2's omega_0, truncated toward the inside).
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+from dataclasses import dataclass, field
+from decimal import Decimal
+from fractions import Fraction
+from pathlib import Path
+
+from . import names, parse, tpoly
+from .core import FORMAT, load_file
+from .result import CertificateFormatError, Reject
+
+MAX_LEDGER_BYTES = 32 * 2 ** 20
+NUM = r"-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?(?:/\d+)?"
+PARAM = r"(?:omega|w|t)"
+_CERT = re.compile(r"^certificates/[^#;]+\.json$")
+
+
+# ---------------------------------------------------------------- numbers
+def number(text: str) -> tuple[Fraction, Fraction]:
+    """``(value, unit)``: a decimal's exact value and last-digit unit; an integer or p/q is exact (unit 0)."""
+    if "/" in text or not re.search(r"[.eE]", text):
+        return Fraction(text), Fraction(0)
+    d = Decimal(text)
+    return Fraction(d), Fraction(10) ** d.as_tuple().exponent
+
+
+# ---------------------------------------------------------------- what a certificate says
+@dataclass
+class End:
+    """A proved end of a component.  ``closed``: the end point itself is in the set."""
+
+    kind: str           # 'bracket' | 'exact' | 'degenerate' | 'window'
+    inner: Fraction     # the last proved point (bracket/window), or t0 (degenerate)
+    outer: Fraction     # bracket: t_out; else = inner
+    poly: list = field(default_factory=list)   # exact: defining polynomial
+    iso: tuple = ()                            # exact: isolating interval
+
+
+@dataclass
+class Facts:
+    path: str
+    kind: str
+    name: str
+    gamma: int
+    ell: int
+    norm: Fraction | None = None
+    inside: bool = False          # proves C^gamma somewhere
+    t: Fraction | None = None     # point
+    components: list = field(default_factory=list)  # [(lower End, upper End)]
+
+
+def _end(rec, which: str, edge: Fraction) -> End:
+    typ = rec.get("type")
+    if typ == "degenerate":
+        t0 = parse.rational(rec["t0"], which + ".t0")
+        return End("degenerate", t0, t0)
+    t_in = parse.rational(rec["t_in"], which + ".t_in")
+    t_out = parse.rational(rec["t_out"], which + ".t_out")
+    if typ == "window" or rec.get("out_reason") == "window":
+        return End("window", t_in, t_in)
+    ex = rec.get("exact")
+    if isinstance(ex, dict):
+        poly = [Fraction(parse.rational(str(c), "defining_poly")) for c in ex["defining_poly"]]
+        iso = tuple(parse.rlist(ex["isolating"], "isolating", 2))
+        return End("exact", t_in, t_out, tpoly.trim(poly), iso)
+    return End("bracket", t_in, t_out)
+
+
+def facts_of(obj: dict, path: str) -> Facts:
+    """What a certificate claims (read from its fields; ``--all`` re-proves them)."""
+    kind = obj["kind"]
+    rec = obj.get("family") or obj.get("scheme")
+    given = parse.name(rec, "record")
+    if "scheme" in obj:
+        nm = names.identify_scheme(given, parse.laurent(rec, "scheme"))
+    else:
+        nm = names.identify_family(given, rec.get("param", "t"), parse.laurent(rec["a0"], "a0"), parse.laurent(rec["a1"], "a1"))
+    f = Facts(path, kind, nm or "", parse.integer(obj["gamma"], "gamma"), parse.integer(obj["ell"], "ell"))
+    if kind in ("norm", "smoothness"):
+        if "norm" in obj:
+            f.norm = parse.rational(obj["norm"], "norm")
+        bound = parse.rational(obj["bound"], "bound") if "bound" in obj else None
+        f.inside = kind == "smoothness" and ((f.norm is not None and f.norm < 1) or (bound is not None and bound < 1))
+    elif kind == "point":
+        f.t = parse.rational(obj["t"], "t")
+        f.norm = parse.rational(obj["norm"], "norm")
+        f.inside = f.norm < 1 and obj.get("inside", True) is not False
+    elif kind == "range":
+        for c in obj["components"]:
+            cov = c["cover"]
+            lo = _end(c["lower"], "lower", parse.rational(cov[0][0], "cover"))
+            hi = _end(c["upper"], "upper", parse.rational(cov[-1][1], "cover"))
+            f.components.append((lo, hi))
+        f.inside = bool(f.components)
+    return f
+
+
+# ---------------------------------------------------------------- interval rule
+def _cmp_root(e: End, a: Fraction) -> int:
+    """sign(root - a) for an exact end (Sturm on the isolating interval)."""
+    lo, hi = e.iso
+    if a < lo:
+        return 1
+    if a > hi:
+        return -1
+    if tpoly.evaluate(e.poly, a) == 0:
+        return 0
+    return -1 if tpoly.count_roots(e.poly, lo, a) == 1 else 1
+
+
+def _end_rule(e: End, a: Fraction, u: Fraction, closed: bool, side: int) -> tuple[bool, bool]:
+    """``(inside, maximal)`` for the printed end ``a`` (unit u) of side -1 (lower) / +1 (upper).
+
+    inside: every point the row claims (``a`` itself if ``closed``) is in the proved set;
+    maximal: the true end is within ``u`` of ``a`` (``u = 0``: equal), and is not a window cut."""
+    s = -side  # +1 for a lower end: the set lies above it
+    if e.kind == "window":
+        return s * (a - e.inner) >= 0, False
+    if e.kind == "bracket":  # the set is closed at t_in; the true end lies between t_out and t_in
+        return s * (a - e.inner) >= 0, u > 0 and s * (e.outer - (a - s * u)) > 0
+    if e.kind == "degenerate":  # open at t0 exactly
+        d = s * (a - e.inner)
+        return (d > 0 if closed else d >= 0), (d < u if u > 0 else d == 0)
+    c = _cmp_root(e, a) * s  # exact root r, the set is open at r; c = sign of s (r - a)
+    return (c < 0 if closed else c <= 0), (_cmp_root(e, a - s * u) * s > 0 if u > 0 else c == 0)
+
+
+def _why(ok_in: bool, ok_max: bool, e: End) -> str | None:
+    if not ok_in:
+        return "the printed end is outside the proved set (it must be truncated toward the inside)"
+    if not ok_max:
+        return ("the end is a cut by the certificate's window, not a maximal end" if e.kind == "window"
+                else "the printed end is not within one unit of its last digit of the proved end")
+    return None
+
+
+def _tie_interval(f: Facts, a, b, ca: bool, cb: bool) -> str | None:
+    if f.kind != "range" or not f.components:
+        return f"{f.path} is not a range certificate with a component"
+    (av, au), (bv, bu) = a, b
+    why = "no component"
+    for lo, hi in f.components:
+        w1 = _why(*_end_rule(lo, av, au, ca, -1), lo)
+        w2 = _why(*_end_rule(hi, bv, bu, cb, +1), hi)
+        if w1 is None and w2 is None:
+            return None
+        why = f"lower: {w1}" if w1 else f"upper: {w2}"
+    return f"{f.path}: {why}"
+
+
+def _tie_half_width(f: Facts, d) -> str | None:
+    """``P_0 = d``: ``(-d, d)`` in a component, ``d`` within one unit of the nearer end."""
+    dv, du = d
+    if f.kind != "range":
+        return f"{f.path} is not a range certificate"
+    for lo, hi in f.components:
+        in1, max1 = _end_rule(lo, -dv, du, False, -1)
+        in2, max2 = _end_rule(hi, dv, du, False, +1)
+        if in1 and in2:
+            return None if (max1 or max2) else f"{f.path}: {dv} is not within one unit of the nearer end"
+    return f"{f.path}: (-{dv}, {dv}) is not inside a component"
+
+
+# ---------------------------------------------------------------- the grammar of `ours`
+_TOKENS = [  # (name, regex); tried in this order, each match removed from the clause
+    ("interval", re.compile(rf"(?P<a>{NUM})\s*(?P<la><=?)\s*{PARAM}\s*(?P<lb><=?)\s*(?P<b>{NUM})")),
+    ("bracket", re.compile(rf"(?P<l>[(\[])\s*(?P<a>{NUM})\s*,\s*(?P<b>{NUM})\s*(?P<r>[)\]])")),
+    ("half", re.compile(rf"{PARAM}_0\s*=\s*(?P<d>{NUM})")),
+    ("norm", re.compile(rf"N_(?P<l>\d+)(?:\((?:[^()]|\([^()]*\))*\))?\s*=\s*(?P<v>{NUM})(?:\s*(?P<cmp><|>=)\s*1(?![.\d/]))?")),
+    ("point", re.compile(rf"\b{PARAM}\s*=\s*(?P<q>-?\d+(?:/\d+)?)(?![.\d])")),
+    ("notcert", re.compile(r"C\^(?P<k>\d+)\s+not certified")),
+    ("smooth", re.compile(r"(?<!not )C\^(?P<k>\d+)")),
+    ("ell", re.compile(r"\bl\s*=\s*(?P<l>\d+)")),
+]
+
+
+def _clauses(text: str) -> list[str]:
+    out, depth, cur, i = [], 0, "", 0
+    while i < len(text):
+        ch = text[i]
+        if ch in "([":
+            depth += 1
+        elif ch in ")]":
+            depth -= 1
+        if depth == 0 and (text.startswith(", ", i) or text.startswith("; ", i) or text.startswith(" and ", i)):
+            out.append(cur)
+            cur = ""
+            i += 5 if text.startswith(" and ", i) else 2
+            continue
+        cur += ch
+        i += 1
+    out.append(cur)
+    return [c.strip() for c in out if c.strip()]
+
+
+def _tie_token(f: Facts, name: str, m) -> str | None:
+    g = m.groupdict()
+    if name == "smooth":
+        return None if f.inside and f.gamma >= int(g["k"]) else f"{f.path} does not prove C^{g['k']}"
+    if name == "notcert":
+        return None if f.gamma == int(g["k"]) and not f.inside else f"{f.path} is not a C^{g['k']} certificate proving nothing inside"
+    if name == "ell":
+        return None if f.ell == int(g["l"]) else f"{f.path} has l = {f.ell}"
+    if name in ("norm", "bare"):
+        if name == "norm" and f.ell != int(g["l"]):
+            return f"{f.path} has l = {f.ell}, not {g['l']}"
+        if f.norm is None:
+            return f"{f.path} states no exact norm"
+        v, u = number(g["v"])
+        if abs(v - f.norm) > u / 2:
+            return f"{f.path}: the norm is {f.norm}, not {g['v']} (rounded to nearest)"
+        if g.get("cmp") and (f.norm < 1) != (g["cmp"] == "<"):
+            return f"{f.path}: the norm {f.norm} is not {g['cmp']} 1"
+        return None
+    if name == "point":
+        return None if f.kind == "point" and f.inside and f.t == Fraction(g["q"]) else f"{f.path} is not a point certificate inside at {g['q']}"
+    if name == "interval":
+        return _tie_interval(f, number(g["a"]), number(g["b"]), g["la"] == "<=", g["lb"] == "<=")
+    if name == "bracket":
+        return _tie_interval(f, number(g["a"]), number(g["b"]), g["l"] == "[", g["r"] == "]")
+    if name == "half":
+        return _tie_half_width(f, number(g["d"]))
+    raise AssertionError(name)
+
+
+def tie_clause(clause: str, certs: list[Facts]) -> str | None:
+    """None if every statement of the clause is tied to one named certificate and no number is left."""
+    found = []
+    rest = clause
+    if re.fullmatch(NUM, clause):
+        found.append(("bare", re.fullmatch(rf"(?P<v>{NUM})", clause)))
+        rest = ""
+    for name, rx in _TOKENS:
+        while True:
+            m = rx.search(rest)
+            if not m:
+                break
+            found.append((name, m))
+            rest = rest[:m.start()] + " " + rest[m.end():]
+    if re.search(r"\d", rest):
+        return f"{clause!r}: a number not tied to any certificate (the rule ties only C^k, l = k, N_k = v, ends, points)"
+    if not found:
+        return None
+    whys = []
+    for f in certs:
+        bad = [w for w in (_tie_token(f, n, m) for n, m in found) if w]
+        if not bad:
+            return None
+        whys.append(bad[0])
+    return f"{clause!r}: " + "; ".join(whys)
+
+
+def tie_statement(statement: str, certs: list[Facts]) -> str | None:
+    for m in re.finditer(r"\bS_(\d+)\b", statement):
+        if not any(f.name == f"clly:{m.group(1)}" for f in certs):
+            return f"the statement names S_{m.group(1)}, no named certificate is clly:{m.group(1)}"
+    for m in re.finditer(r"C\^(\d+)", statement):
+        if not any(f.gamma == int(m.group(1)) for f in certs):
+            return f"the statement is about C^{m.group(1)}, no named certificate has gamma = {m.group(1)}"
+    for m in re.finditer(r"\(l = (\d+)\)", statement):
+        if not any(f.ell == int(m.group(1)) for f in certs):
+            return f"the statement says l = {m.group(1)}, no named certificate has it"
+    return None
+
+
+# ---------------------------------------------------------------- the ledger
+@dataclass
+class LedgerReport:
+    path: Path
+    rows: int = 0
+    tied: int = 0
+    untied: int = 0             # rows naming no certificate
+    contents_only: int = 0      # tied to a certificate that was not re-proved in this run
+    failures: list[str] = field(default_factory=list)
+    unreadable: str = ""
+
+    def line(self) -> str:
+        if self.unreadable:
+            return self.unreadable
+        s = (f"{self.rows} rows: {self.tied} tied to their certificates, {self.untied} name no certificate (not tied), "
+             f"{len(self.failures)} not tied")
+        if self.contents_only:
+            s += f" ({self.contents_only} tied to certificate contents only: re-prove them with --all)"
+        return s
+
+    def summary(self) -> dict:
+        return {"path": str(self.path), "rows": self.rows, "tied": self.tied, "untied": self.untied,
+                "contents_only": self.contents_only, "failures": list(self.failures), "unreadable": self.unreadable or None}
+
+
+def _read_rows(path: Path, rep: LedgerReport):
+    try:
+        if not path.is_file():
+            rep.unreadable = f"cannot read {path}: not a regular file"
+            return None
+        if path.stat().st_size > MAX_LEDGER_BYTES:
+            rep.unreadable = f"{path}: larger than {MAX_LEDGER_BYTES} bytes"
+            return None
+        text = path.read_text("utf-8")
+        rows = list(csv.DictReader(io.StringIO(text, newline="")))
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        rep.unreadable = f"cannot read {path}: {type(e).__name__}: {e}"
+        return None
+    if rows and not {"claim_id", "statement", "ours", "certificate"} <= set(rows[0]):
+        rep.unreadable = f"{path}: not a claims ledger (needs columns claim_id, statement, ours, certificate)"
+        return None
+    return rows
+
+
+def check_ledger(path, reproved=None) -> LedgerReport:
+    """Tie every row of the ledger at ``path`` (see the module docstring).
+
+    ``reproved`` maps resolved certificate paths to the run's ``CheckResult`` (``--all``), or
+    is None: then the rows are tied to the certificates' contents only."""
+    path = Path(path)
+    rep = LedgerReport(path)
+    rows = _read_rows(path, rep)
+    if rows is None:
+        return rep
+    root = path.parent
+    cache: dict[str, Facts | str] = {}
+    for i, row in enumerate(rows, 2):
+        rep.rows += 1
+        refs = [r.split("#")[0].strip() for r in (row.get("certificate") or "").split(";")]
+        refs = [r for r in refs if _CERT.match(r)]
+        if not refs:
+            rep.untied += 1
+            continue
+        rid = f"row {i} ({row.get('claim_id', '?')})"
+        certs, bad = [], None
+        contents_only = False
+        for r in refs:
+            if r not in cache:
+                cache[r] = _load_facts(root, r)
+            f = cache[r]
+            if isinstance(f, str):
+                bad = f
+                break
+            if reproved is not None:
+                res = reproved.get((root / r).resolve(), "absent")
+                if res == "absent":
+                    contents_only = True
+                elif res is None or not res.ok:
+                    bad = f"{r} is not re-proved in this run"
+                    break
+            certs.append(f)
+        if bad is None:
+            bad = tie_statement(row.get("statement") or "", certs)
+        if bad is None:
+            for clause in _clauses(row.get("ours") or ""):
+                bad = tie_clause(clause, certs)
+                if bad:
+                    break
+        if bad:
+            rep.failures.append(f"{rid}: says more than its certificate: {bad}")
+        else:
+            rep.tied += 1
+            rep.contents_only += contents_only or reproved is None
+    return rep
+
+
+def _load_facts(root: Path, rel: str):
+    p = root / rel
+    try:
+        obj = load_file(p)
+        if obj.get("format") != FORMAT:
+            return f"{rel} is not a certificate (format {obj.get('format')!r})"
+        return facts_of(obj, rel)
+    except CertificateFormatError as e:
+        return f"{rel}: {e}"
+    except Reject as e:
+        return f"{rel}: {e}"
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError) as e:
+        return f"{rel}: malformed certificate ({type(e).__name__}: {e})"
