@@ -72,3 +72,14 @@ def test_produce_small(tmp_path):
     for r in rows:
         assert (tmp_path / r["certificate"]).exists()
     assert (tmp_path / "clly2006_table4.tex").read_text().count("tabular") >= 2
+    # every ledger row that names a certificate follows from it (issue 14 finding 3: ends truncated toward
+    # the inside, the DD certificate named beside S_L's); the core producer's DD 2-point certificate is copied
+    from subdivcert.checker.claims import check_ledger
+    from subdivcert.ledger import ledger_csv
+
+    core = Path(__file__).resolve().parents[1] / "generated" / "certificates" / "core" / "dd_2_C0.json"
+    (tmp_path / "certificates" / "core").mkdir(parents=True, exist_ok=True)
+    (tmp_path / "certificates" / "core" / "dd_2_C0.json").write_bytes(core.read_bytes())
+    (tmp_path / "claims.csv").write_text(ledger_csv(claims))
+    rep = check_ledger(tmp_path / "claims.csv")
+    assert rep.tied >= 15 and not rep.failures, rep.failures

@@ -12,7 +12,7 @@ The rule (``docs/certificates.md``, "The claims ledger"):
   for the whole clause, so "DD C^0 (l = 1), S_L C^2" binds each clause to its own file), and
   after removing them no digit may remain (an untied number is "more than the certificate").
 * The ``statement`` cell (the paper's claim) binds the subject: ``S_k`` needs a named ``clly:k``
-  certificate, ``C^k`` one with gamma = k, ``(l = k)`` one with ell = k.
+  certificate, ``C^k`` one with gamma = k (its ``l`` is the paper's; ours is tied in ``ours``).
 
 Statements tied in ``ours`` (``NUM``: an integer, ``p/q`` or a decimal; a decimal's unit ``u``
 is its last printed digit, an integer or ``p/q`` is exact, ``u = 0``):
@@ -22,6 +22,7 @@ is its last printed digit, an integer or ``p/q`` is exact, ``u = 0``):
 * ``C^k not certified``: a named certificate with gamma = k proves nothing inside (a point
   outside, kind empty, or a range without components);
 * ``l = k``: a named certificate with ell = k;
+* a subject ``DD`` or ``S_L`` / ``S_k``: the certificate is a ``dd:*`` / ``clly:*`` (``clly:k``) scheme;
 * ``N_k(...) = NUM`` or ``N_k = NUM``, optionally followed by ``< 1`` or ``>= 1`` (and a clause
   that is a bare NUM): a named certificate with ell = k (any ell for a bare NUM) whose exact norm
   is NUM (``u = 0``) or within ``u/2`` of it (rounded to nearest), and compares with 1 as stated;
@@ -211,6 +212,7 @@ _TOKENS = [  # (name, regex); tried in this order, each match removed from the c
     ("notcert", re.compile(r"C\^(?P<k>\d+)\s+not certified")),
     ("smooth", re.compile(r"(?<!not )C\^(?P<k>\d+)")),
     ("ell", re.compile(r"\bl\s*=\s*(?P<l>\d+)")),
+    ("subject", re.compile(r"\b(?P<s>DD|S_(?P<k>L|\d+))(?![\w^])")),
 ]
 
 
@@ -239,6 +241,11 @@ def _tie_token(f: Facts, name: str, m) -> str | None:
         return None if f.inside and f.gamma >= int(g["k"]) else f"{f.path} does not prove C^{g['k']}"
     if name == "notcert":
         return None if f.gamma == int(g["k"]) and not f.inside else f"{f.path} is not a C^{g['k']} certificate proving nothing inside"
+    if name == "subject":  # the clause's subject names the certificate's scheme
+        if g["s"] == "DD":
+            return None if f.name.startswith("dd:") else f"{f.path} is not a DD scheme"
+        want = "clly:" + ("" if g["k"] == "L" else g["k"])
+        return None if (f.name.startswith(want) if g["k"] == "L" else f.name == want) else f"{f.path} is not {g['s']}"
     if name == "ell":
         return None if f.ell == int(g["l"]) else f"{f.path} has l = {f.ell}"
     if name in ("norm", "bare"):
@@ -297,9 +304,6 @@ def tie_statement(statement: str, certs: list[Facts]) -> str | None:
     for m in re.finditer(r"C\^(\d+)", statement):
         if not any(f.gamma == int(m.group(1)) for f in certs):
             return f"the statement is about C^{m.group(1)}, no named certificate has gamma = {m.group(1)}"
-    for m in re.finditer(r"\(l = (\d+)\)", statement):
-        if not any(f.ell == int(m.group(1)) for f in certs):
-            return f"the statement says l = {m.group(1)}, no named certificate has it"
     return None
 
 

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import json
 import os
+import stat
+import sys
 
 from .kinds import KINDS
 from .result import CertificateFormatError, CheckResult, Reject
@@ -19,6 +21,7 @@ def check_certificate(obj) -> CheckResult:
     """
     if not isinstance(obj, dict):
         raise CertificateFormatError(f"a certificate is a JSON object, got {type(obj).__name__}")
+    raise_int_digits_cap()
     fmt = obj.get("format")
     if fmt != FORMAT:
         raise CertificateFormatError(f"unknown format {fmt!r} (expected {FORMAT!r})")
@@ -46,11 +49,33 @@ def check_certificate(obj) -> CheckResult:
     return res
 
 
+MAX_FILE_BYTES = 64 * 2 ** 20  # a certificate larger than this is refused before it is read
+INT_STR_DIGITS = 100_000       # explicit cap on int <-> str conversions (Python's default is 4300)
+
+
+def raise_int_digits_cap() -> None:
+    """Exact rationals of up to :data:`parse.MAX_DIGITS` characters are legitimate input, and exact
+    norms may print longer: raise Python's int/str digit limit to an explicit cap (never lower it)."""
+    get = getattr(sys, "get_int_max_str_digits", None)
+    if get is not None and 0 < get() < INT_STR_DIGITS:
+        sys.set_int_max_str_digits(INT_STR_DIGITS)
+
+
 def load_file(path) -> dict:
-    """Read one certificate file; raises :class:`CertificateFormatError` (one line)."""
+    """Read one certificate file; raises :class:`CertificateFormatError` (one line).
+
+    Refused before reading: anything but a regular file (a FIFO would block, ``/dev/zero`` never
+    ends) and files larger than :data:`MAX_FILE_BYTES`."""
     try:
+        st = os.stat(path)
+        if not stat.S_ISREG(st.st_mode):
+            raise CertificateFormatError(f"{os.fspath(path)}: not a regular file (a directory, FIFO or device is refused)")
+        if st.st_size > MAX_FILE_BYTES:
+            raise CertificateFormatError(f"{os.fspath(path)}: {st.st_size} bytes, larger than the limit {MAX_FILE_BYTES}")
         with open(path, "rb") as fh:
-            data = fh.read()
+            data = fh.read(MAX_FILE_BYTES + 1)
+        if len(data) > MAX_FILE_BYTES:
+            raise CertificateFormatError(f"{os.fspath(path)}: larger than the limit {MAX_FILE_BYTES} bytes")
     except OSError as e:
         raise CertificateFormatError(f"cannot read {os.fspath(path)}: {e.strerror or e}") from None
     if not data.strip():
