@@ -62,6 +62,11 @@ class _Parser(argparse.ArgumentParser):
 
 _FORMATTER = argparse.RawDescriptionHelpFormatter
 MAX_EXPONENT = 4000  # "1e999999999" would build a billion-digit integer
+# input limits, checked before any work (issue 14 finding 8)
+MAX_MASK = 4096       # coefficients of a raw mask
+MAX_NAME_SIZE = 256   # the size parameter of bspline:D, dd:2N, dfh2n:N, clly:L
+MAX_ELL = 40          # b^[l] has >= 2^l coefficients: 2^40 ~ 1.1e12 is far beyond any memory limit
+INT_STR_DIGITS = 200_000  # explicit cap on int <-> str conversions of exact results (Python's default: 4300)
 _NEGATIVE_VALUE_RE = re.compile(r"^-\.?\d")
 _RATIONAL_RE = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(\s*/\s*[-+]?\d+)?\s*$")
 
@@ -83,6 +88,8 @@ def parse_rational(text: str, what: str = "rational") -> Fraction:
 
 def parse_mask(text: str) -> list[Fraction]:
     """A comma-separated list of exact rationals (``"-1/16,0,9/16,1,9/16,0,-1/16"``)."""
+    if str(text).count(",") >= MAX_MASK:
+        raise UsageError(f"the mask has more than {MAX_MASK} coefficients (the limit of this command)")
     items = [s.strip() for s in str(text).split(",")]
     if all(s == "" for s in items):
         raise UsageError("empty mask: give the coefficients as \"c0,c1,...\"")
@@ -113,6 +120,9 @@ def resolve(spec: str, param=None, offset: int = 0, need_scheme: bool = True):
         if param is not None:
             raise UsageError("--param applies to a registry family, not to a raw mask")
         return Scheme.from_mask(parse_mask(spec), offset, name="user")
+    size = re.fullmatch(r"([a-z0-9-]+):(\d+)", spec)
+    if size and (len(size.group(2)) > 6 or int(size.group(2)) > MAX_NAME_SIZE):
+        raise UsageError(f"{spec}: the size {size.group(2)[:12]} is beyond the limit {MAX_NAME_SIZE} of this command")
     obj = lookup(spec)
     if isinstance(obj, Family):
         if param is None:
@@ -134,6 +144,11 @@ def _scheme_arg(args):
 def _check_ell(ell: int, what: str = "--ell") -> None:
     if ell < 1:
         raise UsageError(f"{what} must be >= 1 (got {ell})")
+    if ell > MAX_ELL:
+        from .norms import NormTooLarge
+
+        raise NormTooLarge(f"{what} {ell}: b^[l] has at least 2^l - 1 coefficients (2^{MAX_ELL} ~ 1.1e12 is beyond any "
+                           f"memory limit); use {what} <= {MAX_ELL}")
 
 
 def _refuse_if_too_large(b, ell: int, exact: bool) -> None:
@@ -145,6 +160,20 @@ def _refuse_if_too_large(b, ell: int, exact: bool) -> None:
         raise norms.NormTooLarge(f"N_{ell} ({'exact' if exact else 'certified'} path) needs about {est / 2 ** 30:.1f} GiB "
                                  f"({norms.iterated_length(b, ell)} coefficients); the limit is "
                                  f"{norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")
+
+
+def _refuse_range_too_large(b0, b1, ell: int) -> None:
+    """The range engine's memory before it starts: the Taylor stores hold every coefficient of
+    ``(b0 + t b1)^[l]`` (the union of both supports) as l + 1 Taylor coefficients."""
+    from . import norms
+    from .laurent import Laurent
+
+    sup = [x.support for x in (b0, b1) if not x.is_zero()]
+    lo, hi = min(a for a, _ in sup), max(b for _, b in sup)
+    est = norms.estimate_bytes(Laurent.from_coeffs([1] * (hi - lo + 1), lo), ell, False) * (ell + 2)
+    if est > norms.DEFAULT_MEMORY_LIMIT:
+        raise norms.NormTooLarge(f"range at l = {ell} needs about {est / 2 ** 30:.1f} GiB (b_gamma(t)^[l] as polynomials in t, "
+                                 f"{hi - lo + 1} taps); the limit is {norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")
 
 
 def _show_exact(q: Fraction) -> str:
@@ -190,14 +219,33 @@ def cmd_analyze(args) -> int:
     from . import smoothness
     from .reproduction import analyze_properties
 
+    from . import norms
+
     _check_ell(args.ell_max, "--ell-max")
     s = _scheme_arg(args)
     props = analyze_properties(s)
     k = props["factor_order"]
+    if k > 0:  # before any work: the certified-enclosure pass over the shortest b_gamma (gamma = k - 1) must fit
+        # at ell-max, or no gamma can reach it (each gamma tries l = 1..ell-max, enclosure first)
+        bk = s.difference(k - 1)
+        est = lambda l: norms.estimate_bytes(bk, l, False)  # noqa: E731
+        if est(args.ell_max) > norms.DEFAULT_MEMORY_LIMIT:
+            fits = max((l for l in range(1, args.ell_max) if est(l) <= norms.DEFAULT_MEMORY_LIMIT), default=0)
+            raise norms.NormTooLarge(f"--ell-max {args.ell_max}: N_{args.ell_max}(b_{k - 1}) needs about "
+                                     f"{est(args.ell_max) / 2 ** 30:.1f} GiB, the limit is "
+                                     f"{norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: use --ell-max {fits} or less")
     # an ell too large for memory is refused by the norms (estimate first, NormTooLarge)
     norms_list, best = [], None
     for gamma in range(0, k):
-        cert = smoothness.certify(s, gamma, args.ell_max)
+        try:
+            cert = smoothness.certify(s, gamma, args.ell_max)
+        except norms.NormTooLarge:  # refused midway: print what was proved, then the refusal
+            if not args.json:
+                for r in norms_list:
+                    print(f"gamma = {r['gamma']}        N_{r['ell']}(b_{r['gamma']}) = {_show_exact(Fraction(r['norm']))} < 1  (exact)")
+                if best is not None:
+                    print(f"certified        C^{best.gamma}  by N_{best.ell}(b_{best.gamma}) = {_show_exact(best.norm)} < 1 (so far)")
+            raise
         if cert is None:
             norms_list.append({"gamma": gamma, "certified": False, "ell_max": args.ell_max})
             break
@@ -444,6 +492,8 @@ def cmd_range(args) -> int:
             raise UsageError(f"window [{window[0]}, {window[1]}] contains no admissible point: (1+z)^{args.gamma + 1} divides a_{fam.param} only at {fam.param} = {', '.join(map(str, pts))}")
     b0 = fam.a0 if pts is not None else fam.difference(args.gamma)[0]
     _refuse_if_too_large(b0, ell, False)
+    if pts is None:  # the engine stores b0 + t b1 (the union of both supports) as degree-l polynomials in t
+        _refuse_range_too_large(*fam.difference(args.gamma), ell)
     try:
         from . import tension
     except ImportError as e:
@@ -451,6 +501,18 @@ def cmd_range(args) -> int:
         return EXIT_FAIL
     if window is None and hasattr(tension, "default_window") and pts is None:
         window = tension.default_window(fam, args.gamma, ell)
+    elif window is not None and pts is None:
+        # the set lies in the proved enclosure [-R, R] (tension.default_window: N_l >= 1 outside, Cauchy bound);
+        # the float search cannot evaluate at |t| ~ 1e400, so the window is clipped to it, and says so
+        R = tension.default_window(fam, args.gamma, ell)
+        clipped = (max(window[0], R[0]), min(window[1], R[1]))
+        if not clipped[0] < clipped[1]:
+            raise UsageError(f"window [{fmt_decimal(window[0], 6)}, {fmt_decimal(window[1], 6)}] contains no admissible point: "
+                             f"N_{ell}(b_{args.gamma}) >= 1 outside [{R[0]}, {R[1]}] (Cauchy bound, tension.default_window)")
+        if clipped != window:
+            print(f"subdivcert range: note: window clipped to [{clipped[0]}, {clipped[1]}], which contains every admissible "
+                  f"{fam.param} (N_{ell} >= 1 outside it: Cauchy bound); the certificate covers the clipped window", file=sys.stderr)
+            window = clipped
     kwargs = {"progress": (lambda m: print(m, file=sys.stderr, flush=True)) if args.progress else None}
     ex, close, abort = _executor(args.jobs, args.dask)
     try:
@@ -728,6 +790,8 @@ def main(argv=None) -> int:
     from .schemes import SchemeError
 
     argv = list(sys.argv[1:] if argv is None else argv)
+    if hasattr(sys, "set_int_max_str_digits") and 0 < sys.get_int_max_str_digits() < INT_STR_DIGITS:
+        sys.set_int_max_str_digits(INT_STR_DIGITS)  # exact results may legitimately be long; explicit cap
     # a negative number or a mask like "-1/16,0,9/16,..." is a value, not an option:
     # a leading space keeps argparse from reading it as one (parsers strip it again)
     argv = [" " + a if _NEGATIVE_VALUE_RE.match(a) else a for a in argv]
