@@ -99,22 +99,30 @@ def test_checker_reads_a_5000_digit_rational():
 
 
 # ---------------------------------------------------------------- finding 9: reproduce owns its out folder
-@pytest.mark.parametrize("args,msg", [
-    (["--only", ""], "--only names no producer"),
-    (["--only", " , "], "--only names no producer"),
-    (["--out", ""], "--out is empty"),
-    (["--out", "/proc/nonexistent/x"], "cannot create the folder"),
-    (["--out", str(ROOT / "README.md")], "not a directory"),
-    (["--out", str(ROOT / "src")], "not managed by `subdivcert reproduce`"),
+@pytest.mark.parametrize("case,msg", [
+    ("only-empty", "--only names no producer"),     # ran every producer
+    ("only-commas", "--only names no producer"),
+    ("out-empty", "--out is empty"),                # wrote into the current directory
+    ("out-proc", "cannot create the folder"),       # internal error FileExistsError/PermissionError, exit 1
+    ("out-file", "not a directory"),
+    ("out-foreign", "not managed by `subdivcert reproduce`"),
 ])
-def test_reproduce_refuses_bad_out(args, msg, capsys):
-    argv = ["reproduce", "--only", "core", "--out", "/tmp/unused-soundness"] if "--out" not in args else ["reproduce", "--only", "core"]
-    if "--only" in args:
-        argv = ["reproduce", "--out", "/tmp/unused-soundness-out"]
-    rc = main(argv + args)
+def test_reproduce_refuses_bad_out(case, msg, tmp_path, monkeypatch, capsys):
+    """Every case runs in tmp_path (a regression writes there, never into the checkout)."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a_file").write_text("x")
+    (tmp_path / "foreign").mkdir()
+    (tmp_path / "foreign" / "mine.txt").write_text("keep me")
+    out = str(tmp_path / "new")
+    argv = {"only-empty": ["--only", "", "--out", out], "only-commas": ["--only", " , ", "--out", out],
+            "out-empty": ["--only", "core", "--out", ""], "out-proc": ["--only", "core", "--out", "/proc/nonexistent/x"],
+            "out-file": ["--only", "core", "--out", str(tmp_path / "a_file")],
+            "out-foreign": ["--only", "core", "--out", str(tmp_path / "foreign")]}[case]
+    rc = main(["reproduce"] + argv)
     err = capsys.readouterr().err
     assert rc == 2 and msg in err and err.count("\n") == 1, err
-    assert not Path("/tmp/unused-soundness-out").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file", "foreign"]  # nothing written
+    assert [p.name for p in (tmp_path / "foreign").iterdir()] == ["mine.txt"]
 
 
 def test_reproduce_removes_stale_files_inside_only(tmp_path, capsys):
