@@ -26,7 +26,7 @@ import pytest
 import sympy
 
 from subdivcert import families, norms
-from subdivcert.certificates import FORMAT, family_record, json_text, scheme_record
+from subdivcert.certificates import FORMAT, family_record, json_text, scheme_record, write_manifest
 from subdivcert.checker import CertificateFormatError, check_certificate, check_file, main, sample
 from subdivcert.smoothness import certify
 
@@ -154,11 +154,17 @@ def test_reject_changed_ell_and_gamma():
 
 def test_offset_change_of_a_scheme_keeps_the_claim_true():
     """N_l is invariant under b -> z^k b, so a shifted mask is a shifted scheme with the same
-    norm: the checker accepts it (the claim stays true).  In a family, shifting one part
-    changes the family and is rejected (see test_range_reject_family_offset)."""
+    norm: the checker accepts it (the claim stays true) when it is not called by a registry
+    name; under the name ``dfh`` it is rejected, since the name binds the mask with its offset
+    (issue 14 finding 1).  In a family, shifting one part changes the family and is rejected
+    (see test_range_reject_family_offset)."""
     rec = _dfh_record()
     rec["scheme"]["offset"] += 1
-    assert check_certificate(rec).ok
+    res = check_certificate(rec)
+    assert not res.ok and "does not match the mask" in res.reasons[0]
+    rec["scheme"]["name"] = "user"
+    res = check_certificate(rec)
+    assert res.ok and res.claim.startswith("the mask [-5/128, -7/128, 35/128") and "dfh" not in res.claim
 
 
 def test_reject_edited_mask_file(tmp_path):
@@ -173,6 +179,7 @@ def test_reject_edited_mask_file(tmp_path):
 def test_reject_sum_rule():
     """a(1) != 2 (e.g. the mask halved): the norm is smaller but the theorem does not apply."""
     rec = _dfh_record()
+    rec["scheme"]["name"] = "user"  # the halved mask is not dfh (the name binds the mask)
     rec["scheme"]["mask"] = [str(F(c) / 2) for c in rec["scheme"]["mask"]]
     b = families.dfh_four_point().difference(2) * F(1, 2)
     rec["norm"] = str(norms.norm_exact(b, 2))
@@ -237,12 +244,13 @@ def test_main_prints_claims_and_hypotheses(tmp_path, capsys):
     d.mkdir(parents=True)
     (d / "dfh.json").write_text(json_text(_dfh_record()))
     (d / "chaikin.json").write_text(json_text(certify(families.chaikin(), 1).record()))
-    (tmp_path / "gen" / "MANIFEST.json").write_text(json.dumps({"format": "subdivcert-manifest/1", "files": {}}))
-    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: skipped under --all
+    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: listed as such
+    write_manifest(tmp_path / "gen", non_certificates=["table.json"])
     assert main(["--all", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
-    assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: Dyn 1992" in out
-    assert "2 re-proved, 0 not re-proved, 0 unreadable" in out
+    assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: [1] [2]" in out
+    assert out.count("Dyn 1992 Thm 3.4") == 1  # the shared hypotheses once per run (issue 12 item 5)
+    assert "2 re-proved, 0 not re-proved, 0 unreadable, 0 tree problem(s)" in out
     bad = _dfh_record()
     bad["norm"] = "1/2"
     (d / "zz_bad.json").write_text(json_text(bad))

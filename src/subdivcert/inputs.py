@@ -15,6 +15,11 @@ class InputError(ValueError):
 
 
 MAX_EXPONENT = 4000  # "1e999999999" would build a billion-digit integer
+# input limits, checked before any work (issue 14 finding 8)
+MAX_MASK = 4096       # coefficients of a raw mask
+MAX_NAME_SIZE = 256   # the size parameter of bspline:D, dd:2N, dfh2n:N, clly:L
+MAX_ELL = 40          # b^[l] has >= 2^l coefficients: 2^40 ~ 1.1e12 is far beyond any memory limit
+INT_STR_DIGITS = 200_000  # explicit cap on int <-> str conversions of exact results (Python's default: 4300)
 _RATIONAL_RE = re.compile(r"^\s*[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?(\s*/\s*[-+]?\d+)?\s*$")
 
 
@@ -35,6 +40,8 @@ def parse_rational(text: str, what: str = "rational") -> Fraction:
 
 def parse_mask(text: str) -> list[Fraction]:
     """A comma-separated list of exact rationals (``"-1/16,0,9/16,1,9/16,0,-1/16"``)."""
+    if str(text).count(",") >= MAX_MASK:
+        raise InputError(f"the mask has more than {MAX_MASK} coefficients (the limit of this command)")
     items = [s.strip() for s in str(text).split(",")]
     if all(s == "" for s in items):
         raise InputError("empty mask: give the coefficients as \"c0,c1,...\"")
@@ -95,6 +102,9 @@ def resolve(spec: str, param=None, offset: int = 0, need_scheme: bool = True, fl
         if param is not None:
             raise InputError(f"{flag} applies to a registry family, not to a raw mask")
         return Scheme.from_mask(parse_mask(spec), offset, name="user")
+    size = re.fullmatch(r"([a-z0-9-]+):(\d+)", spec)
+    if size and (len(size.group(2)) > 6 or int(size.group(2)) > MAX_NAME_SIZE):
+        raise InputError(f"{spec}: the size {size.group(2)[:12]} is beyond the limit {MAX_NAME_SIZE} of this command")
     obj = lookup(spec)
     if isinstance(obj, Family):
         if param is None:
@@ -126,3 +136,22 @@ def check_ell(ell, what: str = "--ell") -> None:
         raise InputError(f"{what} must be an integer (got {ell!r})")
     if ell < 1:
         raise InputError(f"{what} must be >= 1 (got {ell})")
+    if ell > MAX_ELL:
+        from .norms import NormTooLarge
+
+        raise NormTooLarge(f"{what} {ell}: b^[l] has at least 2^l - 1 coefficients (2^{MAX_ELL} ~ 1.1e12 is beyond any "
+                           f"memory limit); use {what} <= {MAX_ELL}")
+
+
+def check_range_size(b0, b1, ell: int) -> None:
+    """The range engine's memory before it starts: the Taylor stores hold every coefficient of
+    ``(b0 + t b1)^[l]`` (the union of both supports) as l + 1 Taylor coefficients."""
+    from . import norms
+    from .laurent import Laurent
+
+    sup = [x.support for x in (b0, b1) if not x.is_zero()]
+    lo, hi = min(a for a, _ in sup), max(b for _, b in sup)
+    est = norms.estimate_bytes(Laurent.from_coeffs([1] * (hi - lo + 1), lo), ell, False) * (ell + 2)
+    if est > norms.DEFAULT_MEMORY_LIMIT:
+        raise norms.NormTooLarge(f"range at l = {ell} needs about {est / 2 ** 30:.1f} GiB (b_gamma(t)^[l] as polynomials in t, "
+                                 f"{hi - lo + 1} taps); the limit is {norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: lower --ell")

@@ -14,7 +14,8 @@ from __future__ import annotations
 from fractions import Fraction
 from pathlib import Path
 
-from ..inputs import InputError, as_mask, as_rational, check_ell, check_norm_size, resolve
+from ..certificates import fmt_decimal
+from ..inputs import InputError, as_mask, as_rational, check_ell, check_norm_size, check_range_size, resolve
 from ..schemes import Family, Scheme, SchemeError
 from .ranges import Range
 from .results import CheckItem, CheckReport, GammaTry, Holder, Norm, Smoothness
@@ -111,9 +112,21 @@ def certify_smoothness(scheme, gamma=None, ell_max: int = 16) -> Smoothness:
     from .. import smoothness
     from ..reproduction import analyze_properties
 
+    from .. import norms
+
     check_ell(ell_max, "ell_max")
     s = _scheme_of(scheme)
     props = analyze_properties(s)
+    k = props["factor_order"]
+    if gamma is None and k > 0:
+        # before any work: the certified-enclosure pass over the shortest b_gamma (gamma = k - 1) must fit at
+        # ell_max, or no gamma can reach it (each gamma tries l = 1..ell_max, enclosure first)
+        bk = s.difference(k - 1)
+        est = lambda l: norms.estimate_bytes(bk, l, False)  # noqa: E731
+        if est(ell_max) > norms.DEFAULT_MEMORY_LIMIT:
+            fits = max((l for l in range(1, ell_max) if est(l) <= norms.DEFAULT_MEMORY_LIMIT), default=0)
+            raise norms.NormTooLarge(f"ell_max {ell_max}: N_{ell_max}(b_{k - 1}) needs about {est(ell_max) / 2 ** 30:.1f} GiB, "
+                                     f"the limit is {norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: use ell_max {fits} or less")
     if gamma is None:
         gammas = range(0, props["factor_order"])
     else:
@@ -121,7 +134,11 @@ def certify_smoothness(scheme, gamma=None, ell_max: int = 16) -> Smoothness:
         s.difference(gamma)  # SchemeError when (1+z)^(gamma+1) does not divide a
     tries, best = [], None
     for g in gammas:
-        cert = smoothness.certify(s, g, ell_max)
+        try:
+            cert = smoothness.certify(s, g, ell_max)
+        except norms.NormTooLarge as e:  # refused midway: say what was proved before the refusal
+            done = "; ".join(f"C^{t.gamma} by N_{t.ell}(b_{t.gamma}) = {t.norm} < 1" for t in tries if t.certified)
+            raise norms.NormTooLarge(f"{e}" + (f" (proved before the refusal: {done})" if done else "")) from None
         if cert is None:
             tries.append(GammaTry(g, False))
             break
@@ -231,8 +248,24 @@ def omega_range(family, gamma: int, ell: int = 13, window=None, jobs=None, execu
             raise InputError(f"window [{window[0]}, {window[1]}] contains no admissible point: (1+z)^{gamma + 1} divides "
                              f"a_{fam.param} only at {fam.param} = {', '.join(map(str, pts))}")
     check_norm_size(fam.a0 if pts is not None else fam.difference(gamma)[0], ell, False)
+    if pts is None:  # the engine stores b0 + t b1 (the union of both supports) as degree-l polynomials in t
+        check_range_size(*fam.difference(gamma), ell)
     if window is None and pts is None:
         window = tension.default_window(fam, gamma, ell)
+    elif window is not None and pts is None:
+        # the set lies in the proved enclosure [-R, R] (tension.default_window: N_l >= 1 outside, Cauchy bound);
+        # the float search cannot evaluate at |t| ~ 1e400, so the window is clipped to it, and says so
+        R = tension.default_window(fam, gamma, ell)
+        clipped = (max(window[0], R[0]), min(window[1], R[1]))
+        if not clipped[0] < clipped[1]:
+            raise InputError(f"window [{fmt_decimal(window[0], 6)}, {fmt_decimal(window[1], 6)}] contains no admissible point: "
+                             f"N_{ell}(b_{gamma}) >= 1 outside [{R[0]}, {R[1]}] (Cauchy bound, tension.default_window)")
+        if clipped != window:
+            import sys as _sys
+
+            print(f"note: window clipped to [{clipped[0]}, {clipped[1]}], which contains every admissible {fam.param} "
+                  f"(N_{ell} >= 1 outside it: Cauchy bound); the certificate covers the clipped window", file=_sys.stderr)
+            window = clipped
     kwargs = {}
     if max_evals is not None:
         kwargs["max_evals"] = int(max_evals)
