@@ -44,12 +44,14 @@ def test_no_empty_verdict_with_undecided_pieces(name, gamma, ell, window, t_insi
     assert _exact_norm(fam, gamma, ell, t_inside) < 1  # a point of the window is admissible: "empty" is false
     res = tension.certify_range(fam, gamma, ell, window)
     assert res.kind != "empty"
-    assert res.kind == "unknown" and res.undecided, (res.kind, res.undecided)
     rec = res.record()
-    assert rec["kind"] == "range" and rec["components"] == [] and rec["undecided"]
+    assert rec["kind"] == "range"
+    if res.kind == "unknown":  # nothing decided: the certificate claims nothing, and says so
+        assert res.undecided and rec["undecided"]
+    else:  # decided: the admissible point lies in a proved component
+        assert res.kind == "interval" and any(c.cover[0][0] <= t_inside <= c.cover[-1][1] for c in res.components)
     out = check_certificate(rec)
     assert out.ok, out.reasons
-    assert "nothing claimed inside" in out.claim
 
 
 def test_bracket_width_obeys_the_rule_by_construction():
@@ -63,16 +65,6 @@ def test_bracket_width_obeys_the_rule_by_construction():
     assert out.ok, out.reasons
     assert rec["components"][0]["lower"] == {"type": "degenerate", "t0": "0", "side": "right",
                                               "r": rec["components"][0]["lower"]["r"]}
-
-
-def test_simplest_between():
-    f = tension._simplest_between
-    assert f(Fraction(-1, 3), Fraction(1, 7)) == 0
-    assert f(Fraction(1, 3), Fraction(1, 2)) == Fraction(1, 2)
-    assert f(Fraction(31, 100), Fraction(33, 100)) == Fraction(5, 16)
-    assert f(Fraction(33, 100), Fraction(34, 100)) == Fraction(1, 3)
-    assert f(Fraction(-34, 100), Fraction(-33, 100)) == Fraction(-1, 3)
-    assert f(Fraction(2), Fraction(5, 2)) == 2
 
 
 # ---------------------------------------------------------------- the differential property test

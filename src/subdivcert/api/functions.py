@@ -93,7 +93,7 @@ def _gamma(gamma, what: str = "gamma") -> int:
     return gamma
 
 
-def certify_smoothness(scheme, gamma=None, ell_max: int = 16) -> Smoothness:
+def certify_smoothness(scheme, gamma=None, ell_max: int = 16, _flag: str = "ell_max") -> Smoothness:
     """Certify C^gamma by an exact ``N_ell(b_gamma) < 1`` with the smallest
     ``ell <= ell_max`` (Dyn 1992 Thm 3.4).  With ``gamma=None``, every gamma from 0
     up to the first one not certified (the largest certified is ``.gamma``).
@@ -125,8 +125,8 @@ def certify_smoothness(scheme, gamma=None, ell_max: int = 16) -> Smoothness:
         est = lambda l: norms.estimate_bytes(bk, l, False)  # noqa: E731
         if est(ell_max) > norms.DEFAULT_MEMORY_LIMIT:
             fits = max((l for l in range(1, ell_max) if est(l) <= norms.DEFAULT_MEMORY_LIMIT), default=0)
-            raise norms.NormTooLarge(f"ell_max {ell_max}: N_{ell_max}(b_{k - 1}) needs about {est(ell_max) / 2 ** 30:.1f} GiB, "
-                                     f"the limit is {norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: use ell_max {fits} or less")
+            raise norms.NormTooLarge(f"{_flag} {ell_max}: N_{ell_max}(b_{k - 1}) needs about {est(ell_max) / 2 ** 30:.1f} GiB, "
+                                     f"the limit is {norms.DEFAULT_MEMORY_LIMIT / 2 ** 30:.1f} GiB: use {_flag} {fits} or less")
     if gamma is None:
         gammas = range(0, props["factor_order"])
     else:
@@ -136,9 +136,9 @@ def certify_smoothness(scheme, gamma=None, ell_max: int = 16) -> Smoothness:
     for g in gammas:
         try:
             cert = smoothness.certify(s, g, ell_max)
-        except norms.NormTooLarge as e:  # refused midway: say what was proved before the refusal
-            done = "; ".join(f"C^{t.gamma} by N_{t.ell}(b_{t.gamma}) = {t.norm} < 1" for t in tries if t.certified)
-            raise norms.NormTooLarge(f"{e}" + (f" (proved before the refusal: {done})" if done else "")) from None
+        except norms.NormTooLarge as e:  # refused midway: what was proved before travels with the refusal
+            e.proved = tuple(tries)  # the GammaTry rows certified so far (the CLI prints them)
+            raise
         if cert is None:
             tries.append(GammaTry(g, False))
             break

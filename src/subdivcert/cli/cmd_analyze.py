@@ -20,8 +20,21 @@ def run(args) -> int:
 
     check_ell(args.ell_max, "--ell-max")
     s = scheme_arg(args)
-    # an ell too large for memory is refused by the norms (estimate first, NormTooLarge)
-    res = certify_smoothness(s, None, args.ell_max)
+    # an ell too large for memory is refused before work (estimate first, NormTooLarge); refused midway,
+    # what was proved before is printed, then the refusal
+    from ..norms import NormTooLarge
+
+    try:
+        res = certify_smoothness(s, None, args.ell_max, _flag="--ell-max")
+    except NormTooLarge as e:
+        if not args.json:
+            for t in getattr(e, "proved", ()):
+                if t.certified:
+                    print(f"gamma = {t.gamma}        N_{t.ell}(b_{t.gamma}) = {t.norm} < 1  (exact)")
+            best = [t for t in getattr(e, "proved", ()) if t.certified]
+            if best:
+                print(f"certified        C^{best[-1].gamma}  by N_{best[-1].ell}(b_{best[-1].gamma}) = {best[-1].norm} < 1 (so far)")
+        raise
     if args.json:
         out(res.to_json(param=param_str(args)))
     else:
