@@ -18,7 +18,6 @@ coefficient in ``b^[l]``, whose lowest exponent is ``offset (2^l - 1)``).
 """
 from __future__ import annotations
 
-import math
 from fractions import Fraction
 from math import lcm
 
@@ -26,31 +25,7 @@ from . import kronecker
 from .result import Reject
 from .symbol import Sym, align
 
-MEMORY_LIMIT = 2 * 2 ** 30
-
-
-def float_up(num: int, den: int) -> float:
-    """A float ``>= num/den`` (``int / int`` is correctly rounded; one step up is an upper bound)."""
-    try:
-        return math.nextafter(num / den, math.inf)
-    except OverflowError:
-        return math.inf
-
-
-def float_dn(num: int, den: int) -> float:
-    """A float ``<= num/den``."""
-    try:
-        return math.nextafter(num / den, -math.inf)
-    except OverflowError:
-        return math.inf
-
-
-def float_down(x: Fraction) -> float:
-    """A float ``<= x``."""
-    try:
-        return math.nextafter(x.numerator / x.denominator, -math.inf)
-    except OverflowError:
-        return math.inf if x > 0 else -math.inf  # bytes of packed integer the checker agrees to build
+MEMORY_LIMIT = 2 * 2 ** 30  # bytes of packed integer the checker agrees to build
 
 
 class DifferenceFamily:
@@ -78,7 +53,7 @@ class DifferenceFamily:
         bits = max(abs(x) for x in self.B0 + self.B1).bit_length() + extra_bits
         est = kronecker.estimate_bytes(self.ntaps, self.ell, bits, deg)
         if est > MEMORY_LIMIT:
-            raise Reject(f"too large for this checker: about {est / 2 ** 30:.1f} GiB for l = {self.ell} "
+            raise Reject(f"too large for this checker: about {est // 2 ** 20} MiB for l = {self.ell} "
                          f"({self.nz} coefficients); not re-proved")
 
     def class_of_position(self, r0: int) -> int:
@@ -116,59 +91,6 @@ class DifferenceFamily:
         taps = [[Q * x + p * y, pr * y] for x, y in zip(self.B0, self.B1)]
         digits, L1 = kronecker.iterate(taps, self.ell)
         return Expansion(self, c, r, digits, L1, (self.D * Q) ** self.ell)
-
-
-    def _envelope_parts(self, c: Fraction, r: Fraction):
-        """``(d0, A, E, scale)``: integer digits of ``u^[l]`` (signed), ``|u|^[l]`` and
-        ``(|u| + r|v|)^[l]`` on ``[c - r, c + r]`` (u = b(c), v = b1), all over ``scale``."""
-        c, r = Fraction(c), Fraction(r)
-        Q = lcm(c.denominator, r.denominator)
-        p, pr = c.numerator * (Q // c.denominator), r.numerator * (Q // r.denominator)
-        self._guard(max(abs(p).bit_length(), Q.bit_length(), pr.bit_length()) + 2, 0)
-        u = [Q * x + p * y for x, y in zip(self.B0, self.B1)]
-        v = [pr * y for y in self.B1]
-        d0, _ = kronecker.iterate([[x] for x in u], self.ell)
-        A, _ = kronecker.iterate([[abs(x)] for x in u], self.ell)
-        E, _ = kronecker.iterate([[abs(x) + abs(y)] for x, y in zip(u, v)], self.ell)
-        return d0, A, E, (self.D * Q) ** self.ell
-
-    def envelope_upper(self, c: Fraction, r: Fraction) -> list[float]:
-        """Per class, an upper bound of the contract's Taylor bound on ``[c - r, c + r]``
-        from three univariate products (no bivariate one):
-
-        ``sum_{n in j} (|d_{n,0}| + E_n - A_n)`` with ``E = (|u| + r|v|)^[l]`` and
-        ``A = |u|^[l]`` (u = b(c), v = b1, absolute values coefficientwise).
-        *Proof.*  Expanding ``prod_i (u_i + s v_i)`` over the choices of ``u`` or
-        ``s v`` in each factor, the terms with k >= 1 choices of ``s v`` give
-        ``d_{n,k} s^k``; replacing every coefficient by its absolute value and s by
-        r only increases each term, and the terms with no ``v`` choice sum to
-        ``A_n``.  So ``sum_{k>=1} |d_{n,k}| r^k <= E_n - A_n``.  ∎
-        A speed-up only: callers fall back to the exact Taylor bound when it is not enough.
-        Returned as floats rounded *up* (:func:`float_up`), so ``U_j <= value`` holds exactly.
-        """
-        d0, A, E, scale = self._envelope_parts(c, r)
-        M = self.M
-        out = [0.0] * M
-        for r0 in range(min(M, self.nz)):
-            tot = sum(map(abs, d0[r0::M])) + sum(E[r0::M]) - sum(A[r0::M])
-            out[self.class_of_position(r0)] = float_up(tot, scale)
-        return out
-
-    def envelope_lower(self, c: Fraction, r: Fraction) -> list[float]:
-        """Per class, a lower bound (float rounded *down*) of the contract's outside bound
-        ``sum_{n in j} max(0, |d_{n,0}| - sum_{k>=1} |d_{n,k}| r^k)``: the remainder is
-        replaced by its upper bound ``E_n - A_n`` (see :meth:`envelope_upper`)."""
-        d0, A, E, scale = self._envelope_parts(c, r)
-        M = self.M
-        acc = [0] * M
-        for i, (x, a, e) in enumerate(zip(d0, A, E)):
-            v = abs(x) - (e - a)
-            if v > 0:
-                acc[i % M] += v
-        out = [0.0] * M
-        for r0 in range(min(M, self.nz)):
-            out[self.class_of_position(r0)] = float_dn(acc[r0], scale)
-        return out
 
 
 class Expansion:

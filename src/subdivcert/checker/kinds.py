@@ -12,8 +12,8 @@ from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 
 from . import parse, symbol, tpoly
-from .cover import CoverVerifier
-from .expansion import DifferenceFamily, class_rows
+from .cover import CoverVerifier, dec
+from .expansion import DifferenceFamily
 from .result import CertificateFormatError, CheckResult, Reject
 
 MAX_ELL = 24
@@ -27,6 +27,8 @@ H_TAYLOR = ("triangle inequality for polynomials in t (exact): with t = c + r x,
 H_MONO = ("monotonicity of the Taylor bound under inclusion of intervals (proved in subdivcert.checker.cover; "
           "used only to skip recomputing classes already bounded on an enclosing interval)")
 H_CONT = "N_l(b_gamma(t)) is continuous in t (each coefficient of b_gamma(t)^[l] is a polynomial in t)"
+H_ROOTS = ("Descartes' rule of signs after a Moebius map, with Sturm's theorem where it is inconclusive "
+           "(subdivcert.checker.rootfree): a polynomial with no real root on a closed interval keeps its sign there")
 H_STURM = ("Sturm's theorem (Sturm 1829; Basu-Pollack-Roy Thm 2.50): sign variations of the Sturm sequence "
            "of a square-free polynomial count its distinct real roots in (a, b]")
 
@@ -36,8 +38,8 @@ def _fmt(x: Fraction) -> str:
 
 
 def _dec(x: Fraction, digits: int = 12) -> str:
-    """A short decimal *for display only* (never used in a proof)."""
-    return f"{float(x):.{digits}g}"
+    """A short decimal *for display only* (never used in a proof; exact, so no float overflow)."""
+    return dec(x, digits)
 
 
 # --------------------------------------------------------------- reading
@@ -199,35 +201,50 @@ def check_point(obj, out):
 
 
 # ------------------------------------------------------------- intervals
-def _triples(x, what):
+def _triples(x, what, hint_key=None, M=None):
+    """Entries ``[lo, hi, v]`` or (contract v1.1) ``[lo, hi, v, hints]``: ``(entries, hints)``.
+
+    Hints are untrusted (speed only) but must be well formed: an object whose ``hint_key``
+    ("hot": a list of classes, "class": one class) holds class indices ``0 <= j < 2^l``."""
     if not isinstance(x, list):
         raise CertificateFormatError(f"{what}: expected a list")
-    out = []
+    out, hints = [], []
     for i, e in enumerate(x):
+        h = None
+        if isinstance(e, list) and len(e) == 4:
+            e, hd = e[:3], e[3]
+            if not isinstance(hd, dict):
+                raise CertificateFormatError(f"{what}[{i}][3]: hints must be an object")
+            if hint_key in hd:
+                v = hd[hint_key]
+                if hint_key == "hot":
+                    if not isinstance(v, list):
+                        raise CertificateFormatError(f"{what}[{i}][3].hot: expected a list of classes")
+                    h = [parse.integer(j, f"{what}[{i}][3].hot[]", 0, M - 1) for j in v]
+                else:
+                    h = parse.integer(v, f"{what}[{i}][3].class", 0, M - 1)
         lo, hi, v = parse.rlist(e, f"{what}[{i}]", 3)
         if not lo < hi:
             raise Reject(f"{what}[{i}]: empty interval [{lo}, {hi}]")
         out.append((lo, hi, v))
-    return out
+        hints.append(h)
+    return out, hints
 
 
-def _cover_bound(fam: DifferenceFamily, lo, hi) -> Fraction:
-    """The contract's Taylor bound of ``N_l`` on ``[lo, hi]``."""
-    return max(fam.expand((lo + hi) / 2, (hi - lo) / 2).upper_class_sums())
-
-
-def _check_outside(ver: CoverVerifier, outside, window, out, prm):
+def _check_outside(ver: CoverVerifier, outside, window, out, prm, hints=None):
     for i, (lo, hi, lb) in enumerate(outside):
         if not lb >= 1:
             raise Reject(f"outside[{i}]: lower bound {lb} is not >= 1")
         if window is not None and not (window[0] <= lo and hi <= window[1]):
             raise Reject(f"outside[{i}] = [{lo}, {hi}] is not inside the window")
-    i = ver.verify_outside_all(outside)
+    i = ver.verify_outside_all(outside, hints)
     if i is not None:
         lo, hi, lb = outside[i]
-        raise Reject(f"outside[{i}] = [{lo}, {hi}]: no class has Taylor lower bound >= the claimed {lb}")
+        raise Reject(f"outside[{i}] = [{lo}, {hi}]: no class passes the Taylor lower bound test or the "
+                     f"sign-vector test with the claimed {lb}")
     if outside:
-        out.checked.append(f"{len(outside)} outside intervals: N_l >= lbound >= 1 on each (Taylor lower bound)")
+        out.checked.append(f"{len(outside)} outside intervals: N_l >= lbound >= 1 on each (Taylor lower bound "
+                           f"or sign-vector test of one class)")
 
 
 def _window(obj):
@@ -289,7 +306,7 @@ def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, whi
         sg = signs.get(str(j))
         if not isinstance(sg, list) or any(isinstance(s, bool) or s not in (-1, 0, 1) for s in sg):
             raise CertificateFormatError(f"exact.signs[{j}]: expected a list of -1/0/1")
-        rows, scale = class_rows(fam, j, c, r)  # the class-j coefficients on the bracket, t = c + r x
+        rows, scale = ver.cp.rows_at(j, c, r)  # the class-j coefficients on the bracket, t = c + r x
         target = [x * scale for x in P]
         r0 = (j - fam.lowest) % M
         idx = list(range(r0, fam.nz, M))  # ascending exponent
@@ -421,19 +438,16 @@ def _check_degenerate(fam, ver, t0, r, sigma, which, out, ell):
     """``N(t0) == 1`` and ``N < 1`` on the punctured one-sided neighbourhood (contract, 'degenerate').
 
     Per class j the contract forms ``Q_j`` from the expansion at t0 (x = s/r, the side is
-    ``sigma x in [0, 1]``).  A class whose envelope bound (``>=`` its plain Taylor bound
-    ``sum_n sum_k |D_{n,k}|``, which is ``>= q_0 + sum max(q'_k, 0)``) is < 1 passes the
-    contract's first alternative; the others are formed exactly, one class at a time.
+    ``sigma x in [0, 1]``).  A class whose two-sided Taylor bound ``sum_n sum_k |D_{n,k}|`` on
+    ``[t0 - r, t0 + r]`` (which is ``>= q_0 + sum max(q'_k, 0)``) is proved < 1 by a fixed-point
+    store passes the contract's first alternative; the others are formed exactly, one class at a time.
     """
     N0 = fam.norm_at(t0)
     if N0 != 1:
         raise Reject(f"{which}: N_{ell}(t0) = {N0}, not exactly 1")
-    U = fam.envelope_upper(t0, r)
     L1 = fam.ell + 1
-    for j in range(fam.M):
-        if U[j] < 1:
-            continue
-        rows, S = class_rows(fam, j, t0, r)
+    for j in ver.degenerate_open(t0, r):
+        rows, S = ver.cp.rows_at(j, t0, r)
         Q = [0] * L1
         for row in rows.values():
             if abs(row[0]) > sum(map(abs, row[1:])):
@@ -451,6 +465,26 @@ def _check_degenerate(fam, ver, t0, r, sigma, which, out, ell):
         raise Reject(f"{which}: class {j} is not proved < 1 on the punctured side of t0 = {t0}")
     out.checked.append(f"{which} end: degenerate at t0 = {t0}: N_{ell}(t0) = 1 exactly and N_{ell} < 1 on the one-sided "
                        f"punctured neighbourhood of radius {r}")
+
+
+def _component_hull(comp, cover):
+    """The interval a component's checks look at: its cover, the brackets' outer points and the
+    degenerate ends' two-sided neighbourhoods (read leniently: only used to size a store)."""
+    lo, hi = cover[0][0], cover[-1][1]
+    for which in ("lower", "upper"):
+        end = comp.get(which)
+        if not isinstance(end, dict):
+            continue
+        try:
+            if end.get("type") == "degenerate":
+                t0, r = parse.rational(end["t0"], "t0"), parse.rational(end["r"], "r")
+                pts = [t0 - abs(r), t0 + abs(r)]
+            else:
+                pts = [parse.rational(end["t_out"], "t_out")]
+        except (KeyError, TypeError, CertificateFormatError):
+            continue
+        lo, hi = min([lo] + pts), max([hi] + pts)
+    return lo, hi
 
 
 def check_range(obj, out):
@@ -472,7 +506,7 @@ def check_range(obj, out):
     for ci, comp in enumerate(comps):
         if not isinstance(comp, dict):
             raise CertificateFormatError(f"components[{ci}]: expected an object")
-        cover = _triples(parse.field(comp, "cover", f"components[{ci}]"), f"components[{ci}].cover")
+        cover, chints = _triples(parse.field(comp, "cover", f"components[{ci}]"), f"components[{ci}].cover", "hot", fam.M)
         if not cover:
             raise Reject(f"components[{ci}]: empty cover")
         for k, (lo, hi, bd) in enumerate(cover):
@@ -482,21 +516,23 @@ def check_range(obj, out):
                 raise Reject(f"components[{ci}].cover[{k}]: bound {bd} is not < 1")
             if not (window[0] <= lo and hi <= window[1]):
                 raise Reject(f"components[{ci}].cover[{k}] = [{lo}, {hi}] is not inside the window")
-        ver.verify_cover(cover, f"components[{ci}].cover")
+        ver.store_for(*_component_hull(comp, cover))  # one fixed-point store for the component and its ends (speed)
+        ver.verify_cover(cover, f"components[{ci}].cover", chints)
         ncov += len(cover)
         out.checked.append(f"component {ci + 1}: {len(cover)} consecutive cover intervals on [{_dec(cover[0][0], 15)}, "
-                           f"{_dec(cover[-1][1], 15)}], each with Taylor bound <= bound < 1")
+                           f"{_dec(cover[-1][1], 15)}], each class with Taylor bound <= bound < 1 or the signed test")
         lo_out, lo_desc = _check_end(fam, ver, parse.field(comp, "lower", f"components[{ci}]"), "lower", cover[0][0], window, out, prm, ell)
         hi_out, hi_desc = _check_end(fam, ver, parse.field(comp, "upper", f"components[{ci}]"), "upper", cover[-1][1], window, out, prm, ell)
         if prev_outer is not None and not prev_outer <= lo_out:
             raise Reject(f"components[{ci}] is not after components[{ci - 1}] (unsorted or overlapping)")
         prev_outer = hi_out
         descs.append(f"from {lo_desc} to {hi_desc}")
-    outside = _triples(obj.get("outside", []), "outside")
-    _check_outside(ver, outside, window, out, prm)
+    outside, ohints = _triples(obj.get("outside", []), "outside", "class", fam.M)
+    _check_outside(ver, outside, window, out, prm, ohints)
     has_exact = any(isinstance(c, dict) and any(isinstance(c.get(w), dict) and "exact" in c[w] for w in ("lower", "upper"))
                     for c in comps)
-    out.hypotheses[:] = [H_NORM, H_DYN, H_TAYLOR, H_MONO, H_CONT] + ([H_STURM] if has_exact else [])
+    out.hypotheses[:] = ([H_NORM, H_DYN, H_TAYLOR, H_MONO, H_CONT] + ([H_STURM] if has_exact else [])
+                         + ([H_ROOTS] if ver.stats["roots"] else []))
     if not comps:
         out.claim = f"{nm}, C^{gamma} at l = {ell}: a range certificate with no component (nothing claimed inside)"
         return
@@ -526,8 +562,9 @@ def check_empty(obj, out):
         raise CertificateFormatError(f"reason: unknown {reason!r}")
     window = _window(obj)
     b0, b1 = _family_difference(a0, a1, gamma)
-    ver = CoverVerifier(DifferenceFamily(b0, b1, ell))
-    outside = _triples(parse.field(obj, "outside"), "outside")
+    fam = DifferenceFamily(b0, b1, ell)
+    ver = CoverVerifier(fam)
+    outside, ohints = _triples(parse.field(obj, "outside"), "outside", "class", fam.M)
     pos = window[0]
     for lo, hi, _ in sorted(outside):
         if lo > pos:
@@ -536,8 +573,8 @@ def check_empty(obj, out):
     if pos < window[1]:
         raise Reject(f"the outside intervals do not cover the window (first gap at {prm} = {pos})")
     out.checked.append(f"the outside intervals cover the window [{window[0]}, {window[1]}]")
-    _check_outside(ver, outside, window, out, prm)
-    out.hypotheses[:] = [H_NORM, H_TAYLOR]
+    _check_outside(ver, outside, window, out, prm, ohints)
+    out.hypotheses[:] = [H_NORM, H_TAYLOR] + ([H_ROOTS] if ver.stats["roots"] else [])
     out.claim = f"{nm}: N_{ell}(b_{gamma}({prm})) >= 1 for every {prm} in [{window[0]}, {window[1]}]"
 
 

@@ -1,0 +1,110 @@
+"""Exact exclusion of real roots of an integer polynomial on a closed rational interval
+(standard library only).
+
+:func:`no_root_in` decides "p has no real root in [a, b]" exactly:
+
+1. the end points: ``p(a) != 0`` and ``p(b) != 0`` (exact rationals);
+2. Descartes' rule of signs after the Moebius map ``x = (a + b y) / (1 + y)``, which sends
+   ``y in (0, oo)`` onto ``x in (a, b)``: the number of roots of ``p`` in ``(a, b)``
+   (with multiplicity) is at most, and of the same parity as, the number of sign
+   variations of the coefficients of ``(1 + y)^d p((a + b y) / (1 + y))``
+   (Descartes' rule of signs).  No variation: no root; an odd number: a root;
+3. otherwise bisection (the scheme of Collins and Akritas 1976, after Vincent) a bounded
+   number of times, and finally Sturm's theorem (:func:`subdivcert.checker.tpoly.count_roots`),
+   which counts the distinct roots in a closed interval exactly.
+
+Every step is exact integer/rational arithmetic; the bisection depth is speed only.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+from math import comb, lcm
+
+from . import tpoly
+
+MAX_DEPTH = 6
+
+
+def _trim(p: list[int]) -> list[int]:
+    p = list(p)
+    while p and p[-1] == 0:
+        p.pop()
+    return p
+
+
+def evaluate(p: list[int], x: Fraction) -> Fraction:
+    v = Fraction(0)
+    for c in reversed(p):
+        v = v * x + c
+    return v
+
+
+def _poly_mul(a: list[int], b: list[int]) -> list[int]:
+    out = [0] * (len(a) + len(b) - 1)
+    for i, x in enumerate(a):
+        if x:
+            for j, y in enumerate(b):
+                out[i + j] += x * y
+    return out
+
+
+def moebius(p: list[int], a: Fraction, b: Fraction) -> list[int]:
+    """Integer coefficients (in y) of ``c (1 + y)^d p((a + b y) / (1 + y))`` for a positive
+    integer c (the common denominator of a and b to the power d)."""
+    d = len(p) - 1
+    Q = lcm(a.denominator, b.denominator)
+    A, B = a.numerator * (Q // a.denominator), b.numerator * (Q // b.denominator)
+    # sum_k p_k (A + B y)^k (Q + Q y)^(d - k)
+    powAB = [[1]]
+    for _ in range(d):
+        powAB.append(_poly_mul(powAB[-1], [A, B]))
+    out = [0] * (d + 1)
+    for k, c in enumerate(p):
+        if not c:
+            continue
+        m = d - k
+        qq = Q ** m
+        one_y = [comb(m, i) * qq for i in range(m + 1)]
+        term = _poly_mul(powAB[k], one_y)
+        for i, x in enumerate(term):
+            out[i] += c * x
+    return out
+
+
+def variations(c: list[int]) -> int:
+    s = [x > 0 for x in c if x]
+    return sum(1 for u, v in zip(s, s[1:]) if u != v)
+
+
+def no_root_in(p: list[int], a: Fraction, b: Fraction) -> bool:
+    """True iff the integer polynomial ``p`` (low degree first) has no real root in ``[a, b]``.
+
+    Precondition: ``a <= b``; ``p`` not identically zero (a zero polynomial has roots: False)."""
+    p = _trim(p)
+    if not p:
+        return False
+    if len(p) == 1:
+        return True
+    a, b = Fraction(a), Fraction(b)
+    if evaluate(p, a) == 0 or evaluate(p, b) == 0:
+        return False
+    if a == b:
+        return True
+    todo = [(a, b, 0)]
+    while todo:
+        lo, hi, depth = todo.pop()
+        v = variations(moebius(p, lo, hi))
+        if v == 0:
+            continue
+        if v % 2 == 1:
+            return False  # an odd number of roots in (lo, hi): at least one
+        if depth >= MAX_DEPTH:
+            if tpoly.count_roots([Fraction(x) for x in p], lo, hi) > 0:
+                return False
+            continue
+        mid = (lo + hi) / 2
+        if evaluate(p, mid) == 0:
+            return False
+        todo.append((lo, mid, depth + 1))
+        todo.append((mid, hi, depth + 1))
+    return True

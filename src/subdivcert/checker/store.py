@@ -1,0 +1,335 @@
+"""A fixed-point Taylor store of ``b(t)^[l]`` on an interval, with a proved error bound
+(standard library only).  A speed-up of the cover checks, never a verdict on its own.
+
+On the domain ``t = m0 + rho x``, ``|x| <= 1`` (``m0``, ``rho`` dyadic), write
+``b(t)^[l]_n = sum_k D_{n,k} x^k``.  The store holds integers ``G_{n,k}`` with
+``|G_{n,k}/2^p - D_{n,k}| = |e_{n,k}|`` and a rational ``eps`` with
+
+    sum_{n in class j} sum_k |e_{n,k}| <= eps      for every class j          (*)
+
+It is built by the recursion ``C_lev(z, x) = b(z; x) C_(lev-1)(z^2, x)``, ``C_0 = 1``,
+``b(z; x) = sum_t (u_t + x v_t) z^t`` with ``u_t = b0_t + m0 b1_t`` and ``v_t = rho b1_t``
+(so ``C_l = b^[l]``), in packed integers (:mod:`.packed`): the even and the odd taps
+are two packed polynomials, each level is four Kronecker products per plane ``k``,
+and the fields are rounded to ``p_lev`` fractional bits after every level.
+
+**Error bound (*).**  Let ``CS_lev(a) = max_j sum_{n = j mod 2^lev} sum_k |a_{n,k}|``.
+For ``n = t + 2m`` the class of ``n`` mod ``2^lev`` fixes the parity of ``t`` and the
+class of ``m`` mod ``2^(lev-1)``, so ``CS_lev(b * a(z^2)) <= S_b CS_(lev-1)(a)`` with
+``S_b = max over parities of sum_t (|u_t| + |v_t|)`` (``|x| <= 1``).  With rounded
+taps ``b^`` (``= b`` when they are dyadic, the usual case) and the computed values
+``g = G/2^p``: ``e_lev = rho_lev + (b^ - b) * g_(lev-1)(z^2) + b * e_(lev-1)(z^2)``, the
+rounding ``|rho_lev| <= 2^(-p_lev - 1)`` in each of at most ``Nc_lev (K_lev + 1)`` fields of a
+class (``Nc_lev`` = ceil(fields / 2^lev), ``K_lev`` = top plane), so
+
+    eps_lev = Nc_lev (K_lev + 1) 2^(-p_lev-1) + S_Delta CS_(lev-1)(|g|) + S_b eps_(lev-1),
+
+with ``CS_(lev-1)(|g|) <= Nc (K + 1) 2^(h - p)`` from the verified field bound
+``|G| < 2^h``.  All of it is exact rational arithmetic.
+
+**Bounds on a sub-interval** (:meth:`TaylorStore.upper_bounds`).  For an entry
+``[lo, hi]`` inside the domain, let ``x^`` be a dyadic point near its scaled midpoint
+and ``r''`` a radius with ``[x^ - r'', x^ + r''] ⊇`` the scaled entry.  The monotonicity
+lemma (:mod:`.cover`) and the Taylor expansion about the store centre give, for the
+contract's Taylor bound ``T_j`` of the entry,
+
+    T_j <= sum_{n in j} ( |c_n(x^)| + sum_{k>=1} |D_{n,k}| ((|x^| + r'')^k - |x^|^k) ),
+
+and with the store values in place of ``D``, the error is at most
+``sum_{n in j} sum_k |e_{n,k}| (|x^| + r'')^k <= eps`` when ``|x^| + r'' <= 1``, plus the
+rounding of the packed Horner evaluation (``Nc K / 2`` units of ``2^-p``).
+Field widths are checked before every step that needs them (:meth:`Packing.bounded`);
+a store whose fields outgrow the width raises :class:`StoreOverflow` and is rebuilt wider.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .expansion import DifferenceFamily
+from .packed import Packing, interleave, packing
+
+TARGET_BITS = 40  # the store's error bound eps is about 2^-TARGET_BITS (speed only: a looser
+# filter sends more classes to the exact tests, never changes a verdict)
+
+
+class StoreOverflow(ArithmeticError):
+    """Internal: a field outgrew the packing width (the store is rebuilt wider)."""
+
+
+def log2_ceil(x: Fraction) -> int:
+    """An integer ``>= log2(x)`` for ``x > 0`` (exact integer arithmetic, within 1 of the least)."""
+    x = Fraction(x)
+    if x <= 0:
+        raise ValueError("log2 of a non-positive number")
+    return x.numerator.bit_length() - x.denominator.bit_length() + 1
+
+
+def _dyadic_domain(lo: Fraction, hi: Fraction) -> tuple[Fraction, Fraction]:
+    """``(m0, rho)``: ``rho = 2^e`` and ``m0`` a multiple of ``rho/4`` with
+    ``[lo, hi] ⊆ [m0 - 0.925 rho, m0 + 0.925 rho]`` (``rho`` is a bit larger than needed, so that the
+    dyadic points near an entry's midpoint stay inside the domain)."""
+    c, hw = (lo + hi) / 2, (hi - lo) / 2
+    if hw == 0:
+        hw = max(abs(c), Fraction(1)) * Fraction(1, 2 ** 40)
+    e = log2_ceil(hw * 5 / 4)
+    while Fraction(2) ** (e - 1) >= hw * 5 / 4:
+        e -= 1
+    rho = Fraction(2) ** e
+    g = 2 ** max(0, 2 - e)  # granularity 2^-(2 - e) = rho / 4 (or 1 for rho >= 4)
+    gran = Fraction(1, g) if e <= 2 else rho / 4
+    m0 = round(c / gran) * gran
+    assert m0 - rho * Fraction(37, 40) <= lo and hi <= m0 + rho * Fraction(37, 40)
+    return m0, rho
+
+
+def _parity_sum(xs) -> Fraction:
+    return max(sum(xs[0::2], Fraction(0)), sum(xs[1::2], Fraction(0)))
+
+
+class TaylorStore:
+    """The fixed-point Taylor data of ``b(t)^[l]`` on a dyadic domain containing ``[lo, hi]``.
+
+    Precondition: ``fam`` is a :class:`DifferenceFamily`; ``lo <= hi``.  Attributes:
+    ``m0, rho`` (the domain ``[m0 - rho, m0 + rho]``), ``p`` (fractional bits), ``K``
+    (top plane), ``planes`` (packed ``G_k``), ``eps`` (the bound (*)), ``Nc``.
+    Raises :class:`StoreOverflow` only after the widest attempt.
+    """
+
+    def __init__(self, fam: DifferenceFamily, lo: Fraction, hi: Fraction, target: int = TARGET_BITS, at=None):
+        self.fam = fam
+        if at is not None:  # a point store: the values b(at)^[l] only (domain {at}, one plane)
+            self.m0, self.rho = Fraction(at), Fraction(0)
+        else:
+            self.m0, self.rho = _dyadic_domain(Fraction(lo), Fraction(hi))
+        self.target = target
+        extra = 0
+        for _ in range(6):
+            try:
+                self._build(extra)
+                return
+            except StoreOverflow:
+                extra += 4
+        raise StoreOverflow("the fixed-point store did not fit in the widest packing tried")
+
+    # ---------------------------------------------------------------- building
+    def _taps(self):
+        fam = self.fam
+        D = fam.D
+        u = [Fraction(x, D) + self.m0 * Fraction(y, D) for x, y in zip(fam.B0, fam.B1)]
+        v = [self.rho * Fraction(y, D) for y in fam.B1]
+        return u, v
+
+    def _build(self, extra_bytes: int) -> None:
+        fam = self.fam
+        l, M = fam.ell, fam.M
+        u, v = self._taps()
+        K = l if any(v) else 0
+        self.K = K
+        dens = [x.denominator for x in u + v]
+        if all(d & (d - 1) == 0 for d in dens):  # dyadic: exact fixed-point taps
+            f = max(d.bit_length() - 1 for d in dens)
+        else:
+            f = None
+        Sb = _parity_sum([abs(a) + abs(b) for a, b in zip(u, v)])
+        ntaps = len(u)
+        nz = [1]
+        for lev in range(1, l + 1):
+            nz.append(2 * (nz[-1] - 1) + ntaps)
+        Nc = [-(-nz[lev] // (1 << lev)) for lev in range(l + 1)]
+        Kl = [min(lev, K) for lev in range(l + 1)]
+        # precision schedule: the rounding at level lev, amplified by S_b^(l - lev), stays below
+        # 2^-(target+1) / l, so their sum is below 2^-(target+1)
+        p = []
+        for lev in range(l + 1):
+            amp = Fraction(Nc[lev] * (Kl[lev] + 1) * l) * (Sb ** (l - lev) if Sb > 0 else 1)
+            p.append(self.target + 1 + max(0, log2_ceil(amp)))
+        if f is None:
+            f = max(p) + 24 + max(0, log2_ceil(Sb + 1))
+        U = [round(x * 2 ** f) for x in u]
+        V = [round(x * 2 ** f) for x in v]
+        SD = _parity_sum([abs(Fraction(a, 2 ** f) - x) + abs(Fraction(b, 2 ** f) - y) for a, b, x, y in zip(U, V, u, v)])
+        Sint = max(sum(abs(a) + abs(b) for a, b in zip(U[0::2], V[0::2])),
+                   sum(abs(a) + abs(b) for a, b in zip(U[1::2], V[1::2])))
+        sbits = Sint.bit_length()
+        # field width: the pre-rounding products (bits(Sint) + p_(lev-1) + h) with h a guess of the
+        # integer bits of the Taylor coefficients, verified level by level (StoreOverflow otherwise)
+        need = max(sbits + p[lev - 1] for lev in range(1, l + 1)) + 12 + 2
+        w = 4 * -(-(-(-need // 8) + extra_bytes) // 4)  # bytes, a multiple of 4 (fast interleave)
+        Wb = 8 * w
+        hmax = Wb - 2 - sbits  # fields must stay below 2^hmax for the next level's products
+        # packed taps (even / odd), width w
+        Ue, Uo, Ve, Vo = (Packing(max(1, len(c)), w).pack(c) if c else 0 for c in (U[0::2], U[1::2], V[0::2], V[1::2]))
+        planes = [1 << p[0]]
+        pin = p[0]
+        eps = Fraction(0)
+        hb_prev = p[0] + 1
+        for lev in range(1, l + 1):
+            nin, nout = nz[lev - 1], nz[lev]
+            ne, no = (nout + 1) // 2, nout // 2
+            pe, po = packing(ne, w), packing(max(no, 1), w)
+            s = pin + f - p[lev]
+            if s < 1:  # never happens with the schedule above unless f == 0; keep everything exact
+                p[lev] = pin + f
+                s = 0
+            new = []
+            for k in range(Kl[lev] + 1):
+                E = (planes[k] * Ue if k < len(planes) else 0) + (planes[k - 1] * Ve if k >= 1 and Ve else 0)
+                O = (planes[k] * Uo if k < len(planes) else 0) + (planes[k - 1] * Vo if k >= 1 and Vo else 0)
+                if s:
+                    E = pe.floor_shift(E, s)
+                    O = po.floor_shift(O, s) if no else 0
+                if no:
+                    G = packing(nout, w).from_biased(interleave(pe.biased_bytes(E), po.biased_bytes(O), w))
+                else:
+                    G = E
+                new.append(G)
+            pk = packing(nout, w)
+            for G in new:
+                if not pk.bounded(G, hmax):
+                    raise StoreOverflow(f"level {lev}: a field exceeds 2^{hmax}")
+            # error recursion (exact)
+            csg = Fraction(Nc[lev - 1] * (Kl[lev - 1] + 1)) * Fraction(2) ** (hb_prev - pin)
+            eps = (Fraction(Nc[lev] * (Kl[lev] + 1), 2 ** (p[lev] + 1)) if s else Fraction(0)) + SD * csg + Sb * eps
+            planes = new
+            pin = p[lev]
+            hb_prev = hmax
+        self.planes = planes
+        self.p = pin
+        self.w = w
+        self.pack = packing(nz[l], w)
+        self.nz = nz[l]
+        self.Nc = Nc[l]
+        self.eps = eps
+        # the tightest verified bound h with |G| < 2^h (probing upwards from p)
+        h = pin + 1
+        while h < hmax and not all(self.pack.bounded(G, h) for G in planes):
+            h += 4
+        self.h = min(h, hmax)
+        self._abs = None
+        self._bytes = None
+        self._rows: dict[int, list[list[int]]] = {}
+
+    # -------------------------------------------------------------- queries
+    def contains(self, lo: Fraction, hi: Fraction) -> bool:
+        return self.m0 - self.rho <= lo and hi <= self.m0 + self.rho
+
+    def _abs_planes(self):
+        if self._abs is None:
+            self._abs = [self.pack.absolute(G) for G in self.planes]
+        return self._abs
+
+    def _scaled(self, lo: Fraction, hi: Fraction, q: int):
+        """``(X, a, r2)``: ``x^ = X/2^q`` near the scaled midpoint, ``a = |x^|``, ``r''``."""
+        x0 = ((lo + hi) / 2 - self.m0) / self.rho
+        r1 = (hi - lo) / (2 * self.rho)
+        X = round(x0 * 2 ** q)
+        xh = Fraction(X, 2 ** q)
+        r2 = r1 + abs(x0 - xh)
+        d = 2 ** (q + 8)  # r'' rounded up to a dyadic (a larger radius only loosens the bound)
+        return X, abs(xh), Fraction(-((-r2.numerator * d) // r2.denominator), d)
+
+    def _q_for(self, lo, hi, qmax):
+        r1 = (hi - lo) / (2 * self.rho)
+        if r1 == 0:
+            return qmax
+        return max(8, min(qmax, 12 - log2_ceil(r1) + 1 if r1 < 1 else 12))
+
+    def class_position(self, j: int) -> int:
+        """Position (from the lowest exponent) of the first coefficient of class ``j``."""
+        return (j - self.fam.lowest) % self.fam.M
+
+    def upper_bounds(self, lo: Fraction, hi: Fraction):
+        """All classes at once: ``(S, den, err)`` with ``T_j(lo, hi) <= S[j]/den + err`` for every
+        class j (index = exponent mod 2^l), or None if ``[lo, hi]`` is not inside the domain.
+
+        Packed Horner at ``x^`` plus the tail ``sum_k |G_k| ceil(gamma_k 2^q')`` (module docstring).
+        """
+        if not self.contains(lo, hi):
+            return None
+        if self.rho == 0:  # a point store at m0 == lo == hi: the class sums of |b(m0)^[l]|
+            return self.domain_bounds()
+        pk, K, w8 = self.pack, self.K, 8 * self.w
+        qmax = w8 - 2 - self.h - (K + 1).bit_length()
+        q = self._q_for(lo, hi, qmax)
+        X, a, r2 = self._scaled(lo, hi, q)
+        if a + r2 > 1 or q < 4:
+            return None
+        G = self.planes
+        V = G[K]
+        for k in range(K - 1, -1, -1):
+            V = pk.floor_shift(V * X, q) + G[k]
+        V = pk.absolute(V)
+        qq = max(0, min(64, w8 - self.h - self.Nc.bit_length() - (K + 2).bit_length() - 2))
+        C = V << qq
+        if K:
+            A = self._abs_planes()
+            ar = a + r2
+            for k in range(1, K + 1):
+                gam = ar ** k - a ** k
+                Gm = -((-gam.numerator * 2 ** qq) // gam.denominator)
+                if Gm:
+                    C += A[k] * Gm
+        sums = pk.fold(C, self.fam.M)
+        M, low = self.fam.M, self.fam.lowest
+        S = [0] * M
+        for r0, s in enumerate(sums):
+            S[(low + r0) % M] = s
+        err = self.eps + Fraction(self.Nc * K, 2 ** (self.p + 1))
+        return S, 2 ** (self.p + qq), err
+
+    def domain_bounds(self):
+        """``(S, den, err)``: ``T_j`` of the whole domain (hence of every sub-interval, by the
+        monotonicity lemma) is ``<= S[j]/den + err``."""
+        A = self._abs_planes()
+        C = sum(A)
+        sums = self.pack.fold(C, self.fam.M)
+        M, low = self.fam.M, self.fam.lowest
+        S = [0] * M
+        for r0, s in enumerate(sums):
+            S[(low + r0) % M] = s
+        return S, 2 ** self.p, self.eps
+
+    # ------------------------------------------------------------ one class
+    def class_fields(self, j: int) -> list[list[int]]:
+        """``[[G_{n,0}, ..., G_{n,K}] for n in class j]`` (cached)."""
+        rows = self._rows.get(j)
+        if rows is None:
+            if self._bytes is None:
+                self._bytes = [self.pack.biased_bytes(G) for G in self.planes]
+            w, M = self.w, self.fam.M
+            h = 1 << (8 * w - 1)
+            fb = int.from_bytes
+            r0 = self.class_position(j)
+            rows = []
+            for i in range(r0, self.nz, M):
+                o = i * w
+                rows.append([fb(b[o:o + w], "little") - h for b in self._bytes])
+            self._rows[j] = rows
+        return rows
+
+    def class_upper(self, j: int, lo: Fraction, hi: Fraction):
+        """An upper bound of ``T_j(lo, hi)`` from the stored fields of class j alone, or None if
+        ``[lo, hi]`` is not inside the domain: the stored polynomials are re-centred exactly at the
+        dyadic ``x^`` (integer Taylor shift) and ``sum_k |d'_k| r''^k`` is taken (``r''`` dyadic,
+        rounded up).  Error: the re-centred store error is ``<= sum_i |e_i| (|x^| + r'')^i``
+        per coefficient, so ``<= eps`` per class."""
+        if not self.contains(lo, hi):
+            return None
+        if self.rho == 0:
+            return Fraction(sum(abs(row[0]) for row in self.class_fields(j)), 2 ** self.p) + self.eps
+        q = self._q_for(lo, hi, 64)
+        X, a, r2 = self._scaled(lo, hi, q)
+        if a + r2 > 1:
+            return None
+        K = self.K
+        q2 = q + 8
+        R = r2.numerator * (2 ** q2 // r2.denominator)  # r'' = R / 2^q2 (r2 has denominator <= 2^q2)
+        Rw = [R ** k << (8 * (K - k)) for k in range(K + 1)]
+        tot = 0
+        for row in self.class_fields(j):
+            e = [row[i] << (q * (K - i)) for i in range(K + 1)]
+            for i in range(K - 1, -1, -1):  # Taylor shift by X (integer): e(y) -> e(y + X)
+                for m in range(i, K):
+                    e[m] += X * e[m + 1]
+            tot += sum(abs(x) * w for x, w in zip(e, Rw))
+        return Fraction(tot, 2 ** (self.p + q2 * K)) + self.eps
