@@ -1,4 +1,4 @@
-"""``python -m subdivcert.checker [PATH...] [--all DIR] [--sample N] [--verbose]``.
+"""``python -m subdivcert.checker [PATH...] [--all DIR] [--sample N] [--jobs N] [--verbose]``.
 
 Exit codes: 0 every certificate re-proved; 1 some certificate not re-proved
 (each named, with the reason); 2 unreadable input (or bad arguments).
@@ -7,11 +7,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 import sys
 from pathlib import Path
 
-from .core import FORMAT, check_file
+from . import parallel
+from .core import FORMAT
 from .result import CertificateFormatError
 
 
@@ -32,39 +32,43 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("paths", nargs="*", metavar="PATH", help="certificate JSON files")
     p.add_argument("--all", metavar="DIR", action="append", default=[], help="every certificate (*.json) under DIR")
     p.add_argument("--sample", type=int, metavar="N",
-                   help="a deterministic sample of about N files (see sample()); without paths it samples ./generated")
+                   help="a deterministic sample of exactly N files (see sample()); without paths it samples ./generated")
+    p.add_argument("--jobs", "-j", type=int, metavar="N", default=None,
+                   help="check N files at a time (default: all cores)")
     p.add_argument("--verbose", "-v", action="store_true", help="print every re-proved sub-claim")
     return p
 
 
-def _name_of(path: Path) -> str:
+def _kind_of(path: Path) -> str:
     try:
         obj = json.loads(path.read_text("utf-8"))
-        rec = obj.get("family") or obj.get("scheme") or {}
-        return str(rec.get("name", ""))
+        return str(obj.get("kind", ""))
     except Exception:
         return ""
 
 
-_CLLY = re.compile(r"^clly:(\d+)$")
-
-
-def must_include(name: str) -> bool:
-    """Files always re-proved by ``--sample``: CLLY ``clly:L`` with L <= 4 and every DFH file."""
-    m = _CLLY.match(name)
-    return bool(m and int(m.group(1)) <= 4) or name.startswith("dfh")
-
-
 def sample(paths: list[Path], n: int) -> list[Path]:
-    """Deterministic: the must-include files, plus ``n - #must`` evenly spaced ones of
-    the remaining sorted paths (``i * len // k`` for ``i < k``)."""
-    paths = sorted(paths)
-    names = {p: _name_of(p) for p in paths}
-    must = [p for p in paths if must_include(names[p])]
-    rest = [p for p in paths if p not in set(must)]
-    k = max(0, min(n - len(must), len(rest)))
-    picked = [rest[i * len(rest) // k] for i in range(k)] if k else []
-    return sorted(set(must) | set(picked))
+    """Exactly ``min(n, len(paths))`` files, deterministic and spread over kinds and papers.
+
+    The files are grouped by (folder, kind); the groups take turns (sorted order) until n
+    files are chosen, and each group's files are taken evenly spaced in sorted order."""
+    paths = sorted(set(paths))
+    groups: dict[tuple[str, str], list[Path]] = {}
+    for p in paths:
+        groups.setdefault((str(p.parent), _kind_of(p)), []).append(p)
+    keys = sorted(groups)
+    quota = {k: 0 for k in keys}
+    left = min(n, len(paths))
+    while left:
+        for k in keys:
+            if left and quota[k] < len(groups[k]):
+                quota[k] += 1
+                left -= 1
+    out = []
+    for k in keys:
+        g, q = groups[k], quota[k]
+        out += [g[(2 * i + 1) * len(g) // (2 * q)] for i in range(q)]
+    return sorted(out)
 
 
 def _collect(dirs) -> tuple[list[Path], int]:
@@ -96,6 +100,9 @@ def main(argv=None) -> int:
         return 2
     except SystemExit as e:  # --help
         return int(e.code or 0) if isinstance(e.code, int) else 0
+    if args.jobs is not None and args.jobs < 1:
+        print("subdivcert.checker: --jobs must be >= 1", file=sys.stderr)
+        return 2
     if args.sample is not None and args.sample < 1:
         print("subdivcert.checker: --sample must be >= 1", file=sys.stderr)
         return 2
@@ -116,12 +123,12 @@ def main(argv=None) -> int:
     if args.sample is not None:
         n_all = len(paths)
         paths = sample(paths, args.sample)
-        print(f"sample: {len(paths)} of {n_all} certificate files (clly:L with L <= 4 and DFH files always included)")
+        print(f"sample: {len(paths)} of {n_all} certificate files (spread over folders and kinds)")
     n_ok = n_fail = n_bad = 0
     hyps: list[str] = []
-    for p in paths:
+    for p, get in parallel.results(paths, args.jobs):
         try:
-            res = check_file(p)
+            res = get()
         except CertificateFormatError as e:
             n_bad += 1
             print(f"UNREADABLE {e}")

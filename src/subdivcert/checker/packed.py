@@ -26,8 +26,8 @@ The bit tricks (SWAR, "SIMD within a register"), each exact for in-range fields:
   top bit is clear; ``m`` = all ones in those fields, ``o`` = one in their
   lowest bit; ``(B xor m) - H + o`` has digits ``g_i`` or ``H - (g_i + H) = -g_i``
   (all in ``[0, X)``, so no borrow crosses a field);
-* ``all |g_i| < 2^h``: ``(P + 2^h ones) & K == 0`` with ``K`` the bits
-  ``h+1 .. 8w-1`` of every field (the digits are then ``g_i + 2^h``);
+* ``all -2^h <= g_i < 2^h`` (so ``|g_i| <= 2^h``): ``(P + 2^h ones) & K == 0`` with ``K`` the
+  bits ``h+1 .. 8w-1`` of every field (the digits are then ``g_i + 2^h``);
 * class sums ``sum_{i = r mod M} g_i`` of non-negative fields: add the
   integers formed by consecutive blocks of ``M`` fields (exact when the sums
   fit in a field).
@@ -112,7 +112,8 @@ class Packing:
         return (B ^ m) - self.H + o
 
     def bounded(self, P: int, h: int) -> bool:
-        """True iff every ``|g_i| < 2^h`` (precondition: in range; ``0 <= h <= 8w - 3``)."""
+        """True iff every ``-2^h <= g_i < 2^h`` (hence ``|g_i| <= 2^h``; precondition: in range,
+        ``0 <= h <= 8w - 3``)."""
         if not 0 <= h <= self.W - 3:
             raise ValueError("bounded: h out of range")
         K = self._const(("hi", h), lambda: self.one * (((1 << self.W) - 1) ^ ((1 << (h + 1)) - 1)))

@@ -25,7 +25,7 @@ class (``Nc_lev`` = ceil(fields / 2^lev), ``K_lev`` = top plane), so
     eps_lev = Nc_lev (K_lev + 1) 2^(-p_lev-1) + S_Delta CS_(lev-1)(|g|) + S_b eps_(lev-1),
 
 with ``CS_(lev-1)(|g|) <= Nc (K + 1) 2^(h - p)`` from the verified field bound
-``|G| < 2^h``.  All of it is exact rational arithmetic.
+``|G| <= 2^h``.  All of it is exact rational arithmetic.
 
 **Bounds on a sub-interval** (:meth:`TaylorStore.upper_bounds`).  For an entry
 ``[lo, hi]`` inside the domain, let ``x^`` be a dyadic point near its scaled midpoint
@@ -200,7 +200,7 @@ class TaylorStore:
         self.nz = nz[l]
         self.Nc = Nc[l]
         self.eps = eps
-        # the tightest verified bound h with |G| < 2^h (probing upwards from p)
+        # a verified bound h with |G| <= 2^h (probing upwards from p)
         h = pin + 1
         while h < hmax and not all(self.pack.bounded(G, h) for G in planes):
             h += 4
