@@ -260,18 +260,22 @@ def test_module_entry_point(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr
 
 
-def test_sample_is_deterministic_and_keeps_small_clly_and_dfh(tmp_path):
+def test_sample_is_exactly_n_deterministic_and_spread(tmp_path):
+    """``--sample N`` checks exactly N files (issue 11): deterministic, spread over folders and kinds."""
     paths = []
-    for i, name in enumerate(["clly:1", "clly:3", "clly:4", "clly:5", "clly:12", "clly:20", "dfh", "dfh-tension",
-                              "dd:4", "dd:6", "bspline:2", "bspline:3"]):
-        p = tmp_path / f"{i:02d}.json"
-        p.write_text(json.dumps({"format": FORMAT, "family": {"name": name}}))
-        paths.append(p)
-    a = sample(paths, 7)
-    assert a == sample(list(reversed(paths)), 7)
-    names = {json.loads(p.read_text())["family"]["name"] for p in a}
-    assert {"clly:1", "clly:3", "clly:4", "dfh", "dfh-tension"} <= names  # always included
-    assert len(a) == 7  # 5 always-included + 2 evenly spaced of the other 7
+    kinds = {"a": ["range"] * 9 + ["empty"] * 3, "b": ["smoothness"] * 5, "c": ["norm", "range"]}
+    for folder, ks in kinds.items():
+        (tmp_path / folder).mkdir()
+        for i, kind in enumerate(ks):
+            p = tmp_path / folder / f"{i:02d}.json"
+            p.write_text(json.dumps({"format": FORMAT, "kind": kind, "family": {"name": f"x{i}"}}))
+            paths.append(p)
+    for n in (1, 3, 5, 7, 19, 40):
+        a = sample(paths, n)
+        assert len(a) == min(n, len(paths)) and len(set(a)) == len(a)
+        assert a == sample(list(reversed(paths)), n)
+    groups = {(p.parent.name, json.loads(p.read_text())["kind"]) for p in sample(paths, 5)}
+    assert len(groups) == 5  # one of each (folder, kind) before any second one
 
 
 # ------------------------------------------------------------------ a hand-built range certificate
@@ -590,22 +594,20 @@ def test_taylor_bounds_are_monotone_under_inclusion(a, w, p, q):
 GENERATED = Path(__file__).resolve().parents[1] / "generated" / "certificates"
 
 
-def _always_included():
-    """Committed certificates that ``--sample`` always includes (clly:L with L <= 4, DFH)."""
-    from subdivcert.checker.cli import _name_of, must_include
-
-    paths = sorted(GENERATED.rglob("*.json")) if GENERATED.is_dir() else []
-    return [p for p in paths if must_include(_name_of(p))]
-
-
-BIG = 200_000  # bytes: larger certificates (long outside lists) take tens of seconds
+def _committed_small():
+    """Committed certificates re-proved in every run: core, dfh2005, and clly2006 S_1..S_4."""
+    if not GENERATED.is_dir():
+        return []
+    out = sorted((GENERATED / "core").glob("*.json")) + sorted((GENERATED / "dfh2005").glob("*.json"))
+    out += [p for p in sorted((GENERATED / "clly2006").glob("S*_C*.json")) if p.name.split("_")[0] in ("S1", "S2", "S3", "S4")]
+    return out
 
 
-@pytest.mark.parametrize("big", [False, pytest.param(True, marks=pytest.mark.slow)], ids=["under-200kB", "large"])
-def test_generated_always_included_certificates_reprove(big):
-    """Every committed clly:L (L <= 4) / DFH certificate is re-proved: those under 200 kB in
-    every run, the large ones (long outside lists) in the slow tier."""
-    paths = [p for p in _always_included() if (p.stat().st_size >= BIG) == big]
+@pytest.mark.parametrize("folder", ["core", "dfh2005", "clly2006"])
+def test_committed_certificates_reprove(folder):
+    """Every committed certificate under generated/certificates/core and dfh2005, and the clly2006
+    S_1..S_4 rows, is re-proved by the checker (old-style certificates stay valid under contract v1.1)."""
+    paths = [p for p in _committed_small() if p.parent.name == folder]
     if not paths:
         pytest.skip("no such committed certificates yet")
     for p in paths:

@@ -145,15 +145,19 @@ def test_store_bounds_are_rigorous_and_within_the_stated_error(case, a, wd, p1, 
     if s1 == s2:
         s2 = s1 + (hi - lo) / 64
     T = _taylor_bounds(poly, ell, s1, s2)
-    S, den, e = stor.upper_bounds(s1, s2)
+    for order in (0, 2, ell):
+        S, den, e = stor.upper_bounds(s1, s2, order)
+        for j in range(M):
+            assert F(S[j], den) + e >= T.get(j, 0)
     for j in range(M):
-        assert F(S[j], den) + e >= T.get(j, 0)
         assert stor.class_upper(j, s1, s2) >= T.get(j, 0)
     # (3) tightness on a dyadic sub-interval of the store's domain
     t1, t2 = m0 + rho * F(p1 - 32, 64) / 2, m0 + rho * F(p1 - 32, 64) / 2 + rho * F(1 + p2 % 8, 64)
     T = _taylor_bounds(poly, ell, t1, t2)
+    S, den, e = stor.upper_bounds(t1, t2, ell)
     for j in range(M):
         assert stor.class_upper(j, t1, t2) <= T.get(j, 0) + 2 * stor.eps
+        assert F(S[j], den) + e <= T.get(j, 0) + 2 * e + F(stor.Nc * (ell + 2), 2 ** 60)
 
 
 @pytest.mark.parametrize("case", CASES)

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from decimal import Decimal, localcontext
 from fractions import Fraction
+from math import comb
 
 from .classpoly import ClassPolys
 from .expansion import MEMORY_LIMIT, DifferenceFamily
@@ -76,28 +77,55 @@ class CoverVerifier:
 
     def _open_classes(self, st, lo, hi, bound, classes, strict=False):
         """Classes of ``classes`` (None: all) NOT proved ``T_j <= bound`` (``< bound`` if strict) on
-        ``[lo, hi]`` by the store; None if the store does not contain the interval."""
+        ``[lo, hi]`` by the store; None if the store does not contain the interval.
+
+        Tiers (speed only; each is a rigorous upper bound of ``T_j``): the all-class packed bound of
+        order 0, then of a higher order where many classes stay open, then one-class bounds."""
         M = self.fam.M
-        if classes is not None and len(classes) <= PER_CLASS_MAX:
-            out = []
-            for j in classes:
-                v = st.class_upper(j, lo, hi)
-                self.stats["class_store"] += 1
-                if v is None:
-                    return None
-                if not (v < bound if strict else v <= bound):
-                    out.append(j)
-            return out
-        res = st.upper_bounds(lo, hi)
-        self.stats["store_passes"] += 1
-        if res is None:
-            return None
-        S, den, err = res
-        # S_j / den + err <= bound  <=>  S_j <= (bound - err) den  (S_j an integer)
-        lim = (bound - err) * den
-        thr = (lim.numerator // lim.denominator) if not strict else -((-lim.numerator) // lim.denominator) - 1
-        cand = range(M) if classes is None else classes
-        return [j for j in cand if S[j] > thr]
+        settled = (lambda v: v < bound) if strict else (lambda v: v <= bound)
+
+        def packed(order, cand):
+            res = st.upper_bounds(lo, hi, order)
+            self.stats["store_passes"] += 1
+            if res is None:
+                return None
+            S, den, err = res
+            lim = (bound - err) * den  # S_j / den + err <= bound  <=>  S_j <= lim (S_j an integer)
+            thr = (lim.numerator // lim.denominator) if not strict else -((-lim.numerator) // lim.denominator) - 1
+            return [j for j in cand if S[j] > thr]
+
+        if classes is None or len(classes) > PER_CLASS_MAX:
+            cand = range(M) if classes is None else classes
+            open_ = packed(0, cand)
+            if open_ is None:
+                return None
+            if len(open_) > PER_CLASS_MAX:
+                order = self._order_for(st, lo, hi)
+                if order:
+                    o2 = packed(order, open_)
+                    open_ = open_ if o2 is None else o2
+            classes = open_
+            if len(classes) > 4 * PER_CLASS_MAX:
+                return classes
+        out = []
+        for j in classes:
+            v = st.class_upper(j, lo, hi)
+            self.stats["class_store"] += 1
+            if v is None or not settled(v):
+                out.append(j)
+        return out
+
+    @staticmethod
+    def _order_for(st, lo, hi) -> int:
+        """Re-centring order for a packed bound: the smallest k with ``C(K, k+1) r^(k+1) <= 2^-20``
+        (r the entry's radius in store units; speed only)."""
+        if st.rho == 0 or st.K == 0:
+            return 0
+        r = (hi - lo) / (2 * st.rho)
+        for k in range(1, st.K + 1):
+            if comb(st.K, k + 1) * r ** (k + 1) <= Fraction(1, 2 ** 20):
+                return k
+        return st.K
 
     # ------------------------------------------------------------- cover
     def verify_cover(self, cover, what: str, hints=None) -> None:

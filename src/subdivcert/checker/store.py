@@ -44,6 +44,7 @@ a store whose fields outgrow the width raises :class:`StoreOverflow` and is rebu
 from __future__ import annotations
 
 from fractions import Fraction
+from math import comb
 
 from .expansion import DifferenceFamily
 from .packed import Packing, interleave, packing
@@ -65,20 +66,23 @@ def log2_ceil(x: Fraction) -> int:
 
 
 def _dyadic_domain(lo: Fraction, hi: Fraction) -> tuple[Fraction, Fraction]:
-    """``(m0, rho)``: ``rho = 2^e`` and ``m0`` a multiple of ``rho/4`` with
-    ``[lo, hi] ⊆ [m0 - 0.925 rho, m0 + 0.925 rho]`` (``rho`` is a bit larger than needed, so that the
-    dyadic points near an entry's midpoint stay inside the domain)."""
+    """``(m0, rho)``: ``rho`` a dyadic with a 3-bit mantissa and ``m0`` a multiple of ``2^e / 16``
+    (``2^e <= rho``) with ``[lo, hi] ⊆ [m0 - 0.9 rho, m0 + 0.9 rho]``: short exact taps, and a margin
+    so that the dyadic points near an entry's midpoint stay inside the domain."""
     c, hw = (lo + hi) / 2, (hi - lo) / 2
     if hw == 0:
         hw = max(abs(c), Fraction(1)) * Fraction(1, 2 ** 40)
-    e = log2_ceil(hw * 5 / 4)
-    while Fraction(2) ** (e - 1) >= hw * 5 / 4:
+    need = hw * 5 / 4  # rho >= 1.25 hw, then |m0 - c| <= 2^e / 32 <= rho / 32
+    e = log2_ceil(need)
+    while Fraction(2) ** (e - 1) >= need:
         e -= 1
-    rho = Fraction(2) ** e
-    g = 2 ** max(0, 2 - e)  # granularity 2^-(2 - e) = rho / 4 (or 1 for rho >= 4)
-    gran = Fraction(1, g) if e <= 2 else rho / 4
+    # 2^(e-1) < need <= 2^e: rho = k 2^(e-3) with k in 5..8, the least such >= need
+    unit = Fraction(2) ** (e - 3)
+    k = -((-need.numerator * unit.denominator) // (need.denominator * unit.numerator))
+    rho = k * unit
+    gran = Fraction(2) ** (e - 4)
     m0 = round(c / gran) * gran
-    assert m0 - rho * Fraction(37, 40) <= lo and hi <= m0 + rho * Fraction(37, 40)
+    assert m0 - rho * Fraction(9, 10) <= lo and hi <= m0 + rho * Fraction(9, 10)
     return m0, rho
 
 
@@ -238,43 +242,73 @@ class TaylorStore:
         """Position (from the lowest exponent) of the first coefficient of class ``j``."""
         return (j - self.fam.lowest) % self.fam.M
 
-    def upper_bounds(self, lo: Fraction, hi: Fraction):
+    def upper_bounds(self, lo: Fraction, hi: Fraction, order: int = 0):
         """All classes at once: ``(S, den, err)`` with ``T_j(lo, hi) <= S[j]/den + err`` for every
-        class j (index = exponent mod 2^l), or None if ``[lo, hi]`` is not inside the domain.
+        class j (index = exponent mod 2^l), or None if ``[lo, hi]`` is not inside the domain (or the
+        evaluation would not fit the packing).
 
-        Packed Horner at ``x^`` plus the tail ``sum_k |G_k| ceil(gamma_k 2^q')`` (module docstring).
+        The stored polynomials are re-centred at the dyadic ``x^`` up to degree ``order`` by repeated
+        packed synthetic division (``b_i += round(x^ b_(i+1))``; ``b_k`` is then the k-th Taylor
+        coefficient at ``x^``, up to the tracked rounding), and the higher orders are bounded by the
+        tail ``sum_i |G_i| gamma_i``, ``gamma_i = (a + r'')^i - sum_(k <= order) C(i,k) a^(i-k) r''^k``
+        (``a = |x^|``; the binomial expansion of the re-centred ``x^i``).  ``order = 0`` is the bound of
+        the module docstring.  Rounding: ``|b_i - exact| <= E_i`` units with ``E_i += |x^| E_(i+1) + 1/2``
+        per step; field sizes are tracked the same way and checked against the width.
         """
         if not self.contains(lo, hi):
             return None
         if self.rho == 0:  # a point store at m0 == lo == hi: the class sums of |b(m0)^[l]|
             return self.domain_bounds()
         pk, K, w8 = self.pack, self.K, 8 * self.w
-        qmax = w8 - 2 - self.h - (K + 1).bit_length()
+        order = max(0, min(order, K))
+        qmax = w8 - 3 - self.h - (K + 1).bit_length() - (order * 2 if order else 0) - (K if order else 0)
         q = self._q_for(lo, hi, qmax)
-        X, a, r2 = self._scaled(lo, hi, q)
-        if a + r2 > 1 or q < 4:
+        if q < 4:
             return None
-        G = self.planes
-        V = G[K]
-        for k in range(K - 1, -1, -1):
-            V = pk.floor_shift(V * X, q) + G[k]
-        V = pk.absolute(V)
-        qq = max(0, min(64, w8 - self.h - self.Nc.bit_length() - (K + 2).bit_length() - 2))
-        C = V << qq
-        if K:
+        X, a, r2 = self._scaled(lo, hi, q)
+        if a + r2 > 1:
+            return None
+        lim = Fraction(2) ** (w8 - 1)
+        half = Fraction(1, 2)
+        b = list(self.planes)
+        mag = [Fraction(2) ** self.h] * (K + 1)  # |b_i| <= mag_i (units of 2^-p)
+        er = [Fraction(0)] * (K + 1)  # |b_i - exact re-centred value| <= er_i (rounding only)
+        for k in range(order + 1):
+            for i in range(K - 1, k - 1, -1):
+                if mag[i + 1] * abs(X) + 2 ** (q - 1) >= lim:
+                    return None
+                b[i] = pk.floor_shift(b[i + 1] * X, q) + b[i]
+                mag[i] += a * mag[i + 1] + half
+                er[i] += a * er[i + 1] + half
+                if mag[i] >= lim:
+                    return None
+        # C = sum_(k <= order) |b_k| R_k + sum_(i > order) |G_i| Gamma_i, weights rounded up to qq bits
+        bsum = sum(mag[:order + 1], Fraction(0)) + (K + 1) * Fraction(2) ** self.h + 2 * (K + 2)
+        qq = w8 - 2 - self.Nc.bit_length() - log2_ceil(bsum)
+        qq = min(64, qq)
+        if qq < 0:
+            return None
+        up = lambda x: -((-x.numerator << qq) // x.denominator)  # ceil(x 2^qq)
+        C = 0
+        for k in range(order + 1):
+            C += pk.absolute(b[k]) * up(r2 ** k)
+        if K > order:
             A = self._abs_planes()
             ar = a + r2
-            for k in range(1, K + 1):
-                gam = ar ** k - a ** k
-                Gm = -((-gam.numerator * 2 ** qq) // gam.denominator)
+            pw_a = [a ** e for e in range(K + 1)]
+            pw_r = [r2 ** e for e in range(order + 1)]
+            for i in range(order + 1, K + 1):
+                gam = ar ** i - sum((comb(i, k) * pw_a[i - k] * pw_r[k] for k in range(order + 1)), Fraction(0))
+                Gm = up(gam)
                 if Gm:
-                    C += A[k] * Gm
+                    C += A[i] * Gm
         sums = pk.fold(C, self.fam.M)
         M, low = self.fam.M, self.fam.lowest
         S = [0] * M
         for r0, s in enumerate(sums):
             S[(low + r0) % M] = s
-        err = self.eps + Fraction(self.Nc * K, 2 ** (self.p + 1))
+        rnd = sum((er[k] * r2 ** k for k in range(order + 1)), Fraction(0))
+        err = self.eps + self.Nc * rnd / 2 ** self.p
         return S, 2 ** (self.p + qq), err
 
     def domain_bounds(self):

@@ -1,0 +1,105 @@
+"""``--jobs N``: the parallel runner gives the same output as one process, and leaves no
+orphans when its parent is killed (issue 11, target 4)."""
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from subdivcert.checker import main
+from subdivcert.checker.parallel import expected_cost
+
+GENERATED = Path(__file__).resolve().parents[1] / "generated" / "certificates"
+
+
+def _some(folder, n):
+    paths = sorted((GENERATED / folder).glob("*.json"))[:n] if (GENERATED / folder).is_dir() else []
+    if len(paths) < n:
+        pytest.skip("committed certificates not available")
+    return paths
+
+
+def test_jobs_output_equals_one_process(capsys):
+    paths = [str(p) for p in _some("core", 4) + _some("dfh2005", 2)]
+    assert main(paths + ["--jobs", "1"]) == 0
+    one = capsys.readouterr().out
+    assert main(paths + ["--jobs", "3"]) == 0
+    many = capsys.readouterr().out
+    assert one == many and "6 re-proved" in one
+
+
+def test_jobs_must_be_positive(capsys):
+    assert main([str(_some("core", 1)[0]), "--jobs", "0"]) == 2
+    assert "--jobs" in capsys.readouterr().err
+
+
+def test_expected_cost_orders_range_certificates_first():
+    small, big = _some("core", 1)[0], _some("dfh2005", 28)[-1]
+    assert expected_cost(big) > expected_cost(small) >= 0
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as fh:
+                    st = fh.read()
+            except OSError:
+                continue
+            if int(st.rsplit(")", 1)[1].split()[1]) == pid:
+                out.append(int(d))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            return fh.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
+def test_sigkill_of_the_parent_leaves_no_worker(tmp_path):
+    """Kill ``python -m subdivcert.checker --jobs 2`` with SIGKILL while its workers run: every
+    worker must exit by itself (it polls its parent every 0.2 s)."""
+    src = _some("clly2006", 1)
+    src = sorted(GENERATED.glob("clly2006/S4_C*.json")) or src
+    files = []
+    for i in range(8):
+        dst = tmp_path / f"c{i}.json"
+        shutil.copy(src[i % len(src)], dst)
+        files.append(str(dst))
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1] / "src"))
+    proc = subprocess.Popen([sys.executable, "-m", "subdivcert.checker", "--jobs", "2", *files],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+    workers: list[int] = []
+    try:
+        deadline = time.monotonic() + 120  # hang guard (the pool starts in well under a second)
+        while len(workers) < 2:
+            assert time.monotonic() < deadline, "hang guard: the worker pool did not start within 120 s"
+            assert proc.poll() is None, "the checker finished before it could be killed"
+            workers = _children(proc.pid)
+            time.sleep(0.05)
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait(timeout=60)
+        deadline = time.monotonic() + 30  # hang guard: expected within ~0.2 s (the poll interval)
+        while any(_alive(w) for w in workers):
+            assert time.monotonic() < deadline, f"hang guard: workers {[w for w in workers if _alive(w)]} outlived their parent"
+            time.sleep(0.05)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        for w in workers:  # only our own processes, by PID
+            if _alive(w):
+                try:
+                    os.kill(w, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
