@@ -33,6 +33,7 @@ from .result import Reject
 from .store import StoreOverflow, TaylorStore
 
 PER_CLASS_MAX = 48  # up to this many open classes: one-class store bounds instead of an all-class pass
+HULL_ORDER = 4  # a run of entries is bounded on its hull only if that needs at most this re-centring order
 OUTSIDE_TRIES = 8  # classes tried exactly per outside entry before the complete candidate list
 
 
@@ -56,9 +57,42 @@ class CoverVerifier:
         self.stats = {"stores": 0, "store_passes": 0, "class_store": 0, "exact": 0, "signed": 0, "full": 0, "roots": 0}
 
     # ------------------------------------------------------------ stores
-    def store_size_ok(self) -> bool:
+    def store_size_ok(self, planes: int | None = None) -> bool:
+        """Would a store fit the checker's memory limit (planes, their absolute values, bytes)?"""
         fam = self.fam
-        return fam.nz * (fam.ell + 1) * 40 * 3 <= MEMORY_LIMIT
+        planes = (fam.ell + 1 if any(fam.B1) else 1) if planes is None else planes
+        return fam.nz * planes * 40 * 3 <= MEMORY_LIMIT
+
+    def _point_store(self, t: Fraction):
+        st = self.store_for(t, t, build=False)
+        if st is None and self.store_size_ok(1):
+            try:
+                st = TaylorStore(self.fam, t, t, at=t)
+                self.stats["stores"] += 1
+                self._stores.append(st)
+            except StoreOverflow:
+                st = None
+        return st
+
+    def class_sum_above(self, t: Fraction, bound: Fraction):
+        """``(j, v)`` for a class whose exact sum ``sum_{n in j} |c_n(t)|`` exceeds ``bound``, or None
+        when every class is ``<= bound`` (so ``N_l(t) <= bound``).  A point store settles most classes
+        (rigorous upper bounds); the others are summed exactly."""
+        st = self._point_store(t)
+        if st is None:
+            sums = self.fam.class_sums_at(t)
+            bad = [j for j in range(self.fam.M) if sums[j] > bound]
+            return (bad[0], sums[bad[0]]) if bad else None
+        S, den, err = st.upper_bounds(t, t)
+        lim = (bound - err) * den
+        thr = lim.numerator // lim.denominator
+        for j in range(self.fam.M):
+            if S[j] > thr:
+                self.stats["exact"] += 1
+                v = self.cp.value_sum(j, t)
+                if v > bound:
+                    return j, v
+        return None
 
     def store_for(self, lo: Fraction, hi: Fraction, build: bool = True):
         """A fixed-point store whose domain contains ``[lo, hi]`` (speed only; None if too large)."""
@@ -96,14 +130,11 @@ class CoverVerifier:
 
         if classes is None or len(classes) > PER_CLASS_MAX:
             cand = range(M) if classes is None else classes
-            open_ = packed(0, cand)
+            open_ = packed(self._order_for(st, lo, hi), cand)
             if open_ is None:
-                return None
-            if len(open_) > PER_CLASS_MAX:
-                order = self._order_for(st, lo, hi)
-                if order:
-                    o2 = packed(order, open_)
-                    open_ = open_ if o2 is None else o2
+                open_ = packed(0, cand)
+                if open_ is None:
+                    return None
             classes = open_
             if len(classes) > 4 * PER_CLASS_MAX:
                 return classes
@@ -117,13 +148,13 @@ class CoverVerifier:
 
     @staticmethod
     def _order_for(st, lo, hi) -> int:
-        """Re-centring order for a packed bound: the smallest k with ``C(K, k+1) r^(k+1) <= 2^-20``
+        """Re-centring order for a packed bound: the smallest k with ``C(K, k+1) r^(k+1) <= 2^-16``
         (r the entry's radius in store units; speed only)."""
         if st.rho == 0 or st.K == 0:
             return 0
         r = (hi - lo) / (2 * st.rho)
-        for k in range(1, st.K + 1):
-            if comb(st.K, k + 1) * r ** (k + 1) <= Fraction(1, 2 ** 20):
+        for k in range(0, st.K + 1):
+            if comb(st.K, k + 1) * r ** (k + 1) <= Fraction(1, 2 ** 16):
                 return k
         return st.K
 
@@ -143,7 +174,12 @@ class CoverVerifier:
 
     def _node(self, st, cover, items, classes, what, hints):
         lo, hi = cover[items[0]][0], cover[items[-1]][1]
-        if len(items) > 1:
+        if len(items) > 3 and self._order_for(st, lo, hi) > HULL_ORDER:  # a wide run: no hull pass, split
+            h = len(items) // 2
+            self._node(st, cover, items[:h], classes, what, hints)
+            self._node(st, cover, items[h:], classes, what, hints)
+            return
+        if len(items) > 3:  # a narrow run: settle what the hull settles (monotonicity lemma)
             bmin = min(cover[i][2] for i in items)
             open_ = self._open_classes(st, lo, hi, bmin, classes)
             if open_ is None:
@@ -268,9 +304,9 @@ class CoverVerifier:
         m = (lo + hi) / 2
         cands = None
         st = self.store_for(m, m, build=False)
-        if st is None and self.store_size_ok():
+        if st is None and self.store_size_ok(1):
             try:
-                st = TaylorStore(self.fam, m, m, at=m)
+                st = TaylorStore(self.fam, m, m, at=m)  # not kept: a new midpoint each time
                 self.stats["stores"] += 1
             except StoreOverflow:
                 st = None

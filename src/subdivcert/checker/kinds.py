@@ -110,6 +110,9 @@ def _norm_of_scheme(obj, out: CheckResult, smooth: bool) -> None:
         if a1 != 2:
             raise Reject(f"a(1) = {a1}, not 2: the scheme does not satisfy the sum rule the theorem needs")
         out.checked.append("a(1) = 2")
+    if smooth and norm is None:  # "bound" only: N_l <= bound < 1, class by class (no exact N needed)
+        _bound_only(nm, b, gamma, ell, bound, out)
+        return
     N = DifferenceFamily(b, (0, []), ell).norm_at(Fraction(0))
     if norm is not None and N != norm:
         raise Reject(f"N_{ell}(b_{gamma}) = {N} exactly, not {norm}")
@@ -128,6 +131,20 @@ def _norm_of_scheme(obj, out: CheckResult, smooth: bool) -> None:
         raise Reject(f"N_{ell}(b_{gamma}) = {N} is not < 1: C^{gamma} not certified")
     out.hypotheses[:] = [H_NORM, H_DYN]
     out.claim = f"{nm} is C^{gamma}: N_{ell}(b_{gamma}) = {N} < 1"
+
+
+def _bound_only(nm, b, gamma, ell, bound, out) -> None:
+    """``N_l(b_gamma) <= bound < 1``: every class sum is ``<= bound``, each proved exactly or by a
+    rigorous fixed-point upper bound (:meth:`CoverVerifier.class_sum_above`)."""
+    if not bound < 1:
+        raise Reject(f"bound {bound} is not < 1")
+    bad = CoverVerifier(DifferenceFamily(b, (0, []), ell)).class_sum_above(Fraction(0), bound)
+    if bad is not None:
+        raise Reject(f"N_{ell}(b_{gamma}) exceeds the claimed bound {bound}: class {bad[0]} sums to {_dec(bad[1])}")
+    out.checked.append(f"N_{ell}(b_{gamma}) <= bound = {bound} < 1 (every class sum, exactly or by a rigorous "
+                       f"fixed-point bound)")
+    out.hypotheses[:] = [H_NORM, H_DYN]
+    out.claim = f"{nm} is C^{gamma}: N_{ell}(b_{gamma}) <= {bound} < 1"
 
 
 def check_norm(obj, out):
