@@ -134,20 +134,55 @@ class Packing:
         return [fb(out[i:i + w], "little") for i in range(0, blk, w)]
 
 
-def interleave(even: bytes, odd: bytes, w: int) -> bytes:
+def _words(buf, w):
+    """A memoryview of ``buf`` in 4-byte words when ``w`` allows it, and the field width in its units."""
+    mv = memoryview(buf)
+    return (mv.cast("I"), w // 4) if w % 4 == 0 else (mv, w)
+
+
+def interleave(even: bytes, odd: bytes, w: int, w_out: int | None = None) -> bytes:
     """Fields ``e_0, o_0, e_1, o_1, ...`` from two byte strings of ``w``-byte fields
-    (``len(even) // w`` is ``len(odd) // w`` or one more)."""
+    (``len(even) // w`` is ``len(odd) // w`` or one more), written as ``w_out``-byte fields
+    (the low ``min(w, w_out)`` bytes of each field, zero-extended)."""
+    w_out = w if w_out is None else w_out
     ne, no = len(even) // w, len(odd) // w
     if not (ne == no or ne == no + 1):
         raise ValueError("interleave: lengths differ by more than one field")
-    out = bytearray((ne + no) * w)
-    # move 4-byte words when the width allows it (4x fewer slice assignments than bytes)
-    u = 4 if w % 4 == 0 else 1
-    mo, me, md = memoryview(out), memoryview(even), memoryview(odd)
-    if u == 4:
-        mo, me, md = mo.cast("I"), me.cast("I"), md.cast("I")
-    c = w // u
-    for b in range(c):
-        mo[b::2 * c] = me[b::c]
-        mo[c + b::2 * c] = md[b::c]
-    return bytes(out)
+    out = bytearray((ne + no) * w_out)
+    if w % 4 == 0 and w_out % 4 == 0:
+        (mo, co), (me, ci), (md, _) = _words(out, w_out), _words(even, w), _words(odd, w)
+    else:
+        mo, co, me, ci, md = memoryview(out), w_out, memoryview(even), w, memoryview(odd)
+    for b in range(min(ci, co)):
+        mo[b::2 * co] = me[b::ci]
+        mo[co + b::2 * co] = md[b::ci]
+    return out
+
+
+def relayout(buf: bytes, w: int, w_out: int) -> bytes:
+    """The same fields as ``w_out``-byte fields (the low ``min(w, w_out)`` bytes, zero-extended)."""
+    if w == w_out:
+        return bytes(buf)
+    n = len(buf) // w
+    out = bytearray(n * w_out)
+    if w % 4 == 0 and w_out % 4 == 0:
+        (mo, co), (mi, ci) = _words(out, w_out), _words(buf, w)
+    else:
+        mo, co, mi, ci = memoryview(out), w_out, memoryview(buf), w
+    for b in range(min(ci, co)):
+        mo[b::co] = mi[b::ci]
+    return out
+
+
+def rewidth(P: int, n: int, w: int, w_out: int, h: int) -> int:
+    """The packed integer of the same ``n`` fields at width ``w_out``.  Precondition: every
+    ``|g_i| <= 2^h`` with ``h <= 8 min(w, w_out) - 2`` (the fields are biased by
+    ``2^(8 min(w, w_out) - 1)``, moved, and unbiased)."""
+    if w == w_out:
+        return P
+    wm = min(w, w_out)
+    if h > 8 * wm - 2:
+        raise ValueError("rewidth: fields too large for the narrower width")
+    c = 1 << (8 * wm - 1)
+    buf = (P + ones(n, w) * c).to_bytes(n * w, "little")
+    return int.from_bytes(relayout(buf, w, w_out), "little") - ones(n, w_out) * c

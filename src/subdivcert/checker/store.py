@@ -47,7 +47,7 @@ from fractions import Fraction
 from math import comb
 
 from .expansion import DifferenceFamily
-from .packed import Packing, interleave, packing
+from .packed import interleave, ones, packing, rewidth
 
 TARGET_BITS = 40  # the store's error bound eps is about 2^-TARGET_BITS (speed only: a looser
 # filter sends more classes to the exact tests, never changes a verdict)
@@ -130,10 +130,6 @@ class TaylorStore:
         K = l if any(v) else 0
         self.K = K
         dens = [x.denominator for x in u + v]
-        if all(d & (d - 1) == 0 for d in dens):  # dyadic: exact fixed-point taps
-            f = max(d.bit_length() - 1 for d in dens)
-        else:
-            f = None
         Sb = _parity_sum([abs(a) + abs(b) for a, b in zip(u, v)])
         ntaps = len(u)
         nz = [1]
@@ -141,74 +137,97 @@ class TaylorStore:
             nz.append(2 * (nz[-1] - 1) + ntaps)
         Nc = [-(-nz[lev] // (1 << lev)) for lev in range(l + 1)]
         Kl = [min(lev, K) for lev in range(l + 1)]
-        # precision schedule: the rounding at level lev, amplified by S_b^(l - lev), stays below
-        # 2^-(target+1) / l, so their sum is below 2^-(target+1)
-        p = []
-        for lev in range(l + 1):
-            amp = Fraction(Nc[lev] * (Kl[lev] + 1) * l) * (Sb ** (l - lev) if Sb > 0 else 1)
-            p.append(self.target + 1 + max(0, log2_ceil(amp)))
-        if f is None:
-            f = max(p) + 24 + max(0, log2_ceil(Sb + 1))
+        A: dict[int, Fraction] = {}  # A[m] >= max class sum of sum_k |D^(m)_{n,k}| (levels m computed so far)
+
+        def amp(n: int) -> Fraction:
+            """An upper bound of A_n: computed, or submultiplicative (A_(a+b) <= A_a A_b), or S_b^n."""
+            if n == 0:
+                return Fraction(1)
+            if n in A:
+                return A[n]
+            best = Sb ** n if Sb > 0 else Fraction(0)
+            for a in A:
+                if a < n:
+                    best = min(best, A[a] * amp(n - a))
+            return best
+
+        def prec(lev: int) -> int:
+            # the rounding at level lev, amplified by A_(l - lev), stays below 2^-(target+1) / l
+            a = Fraction(Nc[lev] * (Kl[lev] + 1) * l) * max(amp(l - lev), Fraction(1, 2 ** 64))
+            return self.target + 1 + max(0, log2_ceil(a))
+
+        if all(d & (d - 1) == 0 for d in dens):  # dyadic: exact fixed-point taps
+            f = max(d.bit_length() - 1 for d in dens)
+        else:
+            f = max(prec(lev) for lev in range(l + 1)) + 24 + max(0, log2_ceil(Sb + 1))
         U = [round(x * 2 ** f) for x in u]
         V = [round(x * 2 ** f) for x in v]
         SD = _parity_sum([abs(Fraction(a, 2 ** f) - x) + abs(Fraction(b, 2 ** f) - y) for a, b, x, y in zip(U, V, u, v)])
         Sint = max(sum(abs(a) + abs(b) for a, b in zip(U[0::2], V[0::2])),
                    sum(abs(a) + abs(b) for a, b in zip(U[1::2], V[1::2])))
         sbits = Sint.bit_length()
-        # field width: the pre-rounding products (bits(Sint) + p_(lev-1) + h) with h a guess of the
-        # integer bits of the Taylor coefficients, verified level by level (StoreOverflow otherwise)
-        need = max(sbits + p[lev - 1] for lev in range(1, l + 1)) + 12 + 2
-        w = 4 * -(-(-(-need // 8) + extra_bytes) // 4)  # bytes, a multiple of 4 (fast interleave)
-        Wb = 8 * w
-        hmax = Wb - 2 - sbits  # fields must stay below 2^hmax for the next level's products
-        # packed taps (even / odd), width w
-        Ue, Uo, Ve, Vo = (Packing(max(1, len(c)), w).pack(c) if c else 0 for c in (U[0::2], U[1::2], V[0::2], V[1::2]))
-        planes = [1 << p[0]]
-        pin = p[0]
-        eps = Fraction(0)
-        hb_prev = p[0] + 1
+        width = lambda hb: 4 * -(-(-(-(hb + sbits + 2) // 8) + extra_bytes) // 4)  # bytes, a multiple of 4
+        rho_err: list[Fraction] = [Fraction(0)] * (l + 1)  # class-sum error introduced at each level
+        p_prev = prec(0)
+        hb = p_prev  # |G| <= 2^hb (verified or a priori)
+        w = width(hb)
+        planes = [1 << p_prev]
         for lev in range(1, l + 1):
             nin, nout = nz[lev - 1], nz[lev]
             ne, no = (nout + 1) // 2, nout // 2
+            p_lev = prec(lev)
+            s = p_prev + f - p_lev
+            if s < 1:  # keep the level exact
+                p_lev, s = p_prev + f, 0
             pe, po = packing(ne, w), packing(max(no, 1), w)
-            s = pin + f - p[lev]
-            if s < 1:  # never happens with the schedule above unless f == 0; keep everything exact
-                p[lev] = pin + f
-                s = 0
-            new = []
+            Ue, Uo, Ve, Vo = (packing(max(1, len(c)), w).pack(c) if any(c) else 0
+                              for c in (U[0::2], U[1::2], V[0::2], V[1::2]))
+            halves = []
             for k in range(Kl[lev] + 1):
-                E = (planes[k] * Ue if k < len(planes) else 0) + (planes[k - 1] * Ve if k >= 1 and Ve else 0)
-                O = (planes[k] * Uo if k < len(planes) else 0) + (planes[k - 1] * Vo if k >= 1 and Vo else 0)
+                E = (planes[k] * Ue if k < len(planes) and Ue else 0) + (planes[k - 1] * Ve if k >= 1 and Ve else 0)
+                O = (planes[k] * Uo if k < len(planes) and Uo else 0) + (planes[k - 1] * Vo if k >= 1 and Vo else 0)
                 if s:
                     E = pe.floor_shift(E, s)
                     O = po.floor_shift(O, s) if no else 0
+                halves.append((E, O))
+            # a verified bound of the new fields (probing upwards), else the a-priori one
+            hap = hb + sbits - s + (1 if s else 0)
+            h = max(1, hb - p_prev + p_lev)
+            while h < min(hap, 8 * w - 3) and not all(pe.bounded(E, h) and (not no or po.bounded(O, h)) for E, O in halves):
+                h += 2
+            h = min(h, hap)
+            # the last level's width serves the evaluations: room for q <= 64 fractional bits of x^ (module docstring)
+            w_next = width(h) if lev < l else max(-(-(h + 72) // 8) + extra_bytes, 2)
+            wm = min(w, w_next)
+            c = 1 << (8 * wm - 1)
+            cE, cO = ones(ne, w) * c, ones(no, w) * c
+            new = []
+            for E, O in halves:
                 if no:
-                    G = packing(nout, w).from_biased(interleave(pe.biased_bytes(E), po.biased_bytes(O), w))
+                    buf = interleave((E + cE).to_bytes(ne * w, "little"), (O + cO).to_bytes(no * w, "little"), w, w_next)
+                    G = int.from_bytes(buf, "little") - ones(nout, w_next) * c
                 else:
-                    G = E
+                    G = rewidth(E, nout, w, w_next, h)
                 new.append(G)
+            rho_err[lev] = Fraction(Nc[lev] * (Kl[lev] + 1), 2 ** (p_lev + 1)) if s else Fraction(0)
+            if SD:
+                csg = A.get(lev - 1, Fraction(Nc[lev - 1] * (Kl[lev - 1] + 1)) * Fraction(2) ** (hb - p_prev))
+                rho_err[lev] += SD * csg
+            planes, p_prev, hb, w = new, p_lev, h, w_next
             pk = packing(nout, w)
-            for G in new:
-                if not pk.bounded(G, hmax):
-                    raise StoreOverflow(f"level {lev}: a field exceeds 2^{hmax}")
-            # error recursion (exact)
-            csg = Fraction(Nc[lev - 1] * (Kl[lev - 1] + 1)) * Fraction(2) ** (hb_prev - pin)
-            eps = (Fraction(Nc[lev] * (Kl[lev] + 1), 2 ** (p[lev] + 1)) if s else Fraction(0)) + SD * csg + Sb * eps
-            planes = new
-            pin = p[lev]
-            hb_prev = hmax
+            if lev <= (l + 1) // 2 and lev < l:  # the amplification A_lev, a posteriori (cheap levels only)
+                if hb + (Nc[lev] * (Kl[lev] + 1)).bit_length() < 8 * w:
+                    sums = pk.fold(sum(pk.absolute(G) for G in planes), 1 << lev)
+                    eps_lev = sum((rho_err[i] * amp(lev - i) for i in range(1, lev + 1)), Fraction(0))
+                    A[lev] = min(amp(lev), Fraction(max(sums), 2 ** p_lev) + eps_lev)
         self.planes = planes
-        self.p = pin
+        self.p = p_prev
         self.w = w
         self.pack = packing(nz[l], w)
         self.nz = nz[l]
         self.Nc = Nc[l]
-        self.eps = eps
-        # a verified bound h with |G| <= 2^h (probing upwards from p)
-        h = pin + 1
-        while h < hmax and not all(self.pack.bounded(G, h) for G in planes):
-            h += 4
-        self.h = min(h, hmax)
+        self.h = hb
+        self.eps = sum((rho_err[i] * amp(l - i) for i in range(1, l + 1)), Fraction(0))
         self._abs = None
         self._bytes = None
         self._rows: dict[int, list[list[int]]] = {}
@@ -247,51 +266,53 @@ class TaylorStore:
         class j (index = exponent mod 2^l), or None if ``[lo, hi]`` is not inside the domain (or the
         evaluation would not fit the packing).
 
-        The stored polynomials are re-centred at the dyadic ``x^`` up to degree ``order`` by repeated
-        packed synthetic division (``b_i += round(x^ b_(i+1))``; ``b_k`` is then the k-th Taylor
-        coefficient at ``x^``, up to the tracked rounding), and the higher orders are bounded by the
-        tail ``sum_i |G_i| gamma_i``, ``gamma_i = (a + r'')^i - sum_(k <= order) C(i,k) a^(i-k) r''^k``
-        (``a = |x^|``; the binomial expansion of the re-centred ``x^i``).  ``order = 0`` is the bound of
-        the module docstring.  Rounding: ``|b_i - exact| <= E_i`` units with ``E_i += |x^| E_(i+1) + 1/2``
-        per step; field sizes are tracked the same way and checked against the width.
+        The stored polynomials are re-centred at the dyadic ``x^`` up to degree ``order``:
+        ``V_k = sum_(i>=k) C(i,k) x^^(i-k) G_i`` with the scalars rounded to ``q2`` fractional bits
+        and one rounding of each ``V_k`` (error per class ``<= A 2^-(q2+1) + Nc 2^-(p+1)``, ``A`` the
+        largest class sum of ``sum_i |G_i|``, i.e. of the domain's Taylor bound).  The higher orders
+        are bounded by the tail ``sum_i |G_i| gamma_i``, ``gamma_i = (a + r'')^i - sum_(k <= order)
+        C(i,k) a^(i-k) r''^k`` (``a = |x^|``; the binomial expansion of the re-centred ``x^i``).  With
+        the store error, ``sum_i |e_i| (a + r'')^i <= eps`` per class (module docstring).  Field sizes
+        are bounded exactly and checked against the width.
         """
         if not self.contains(lo, hi):
             return None
         if self.rho == 0:  # a point store at m0 == lo == hi: the class sums of |b(m0)^[l]|
             return self.domain_bounds()
-        pk, K, w8 = self.pack, self.K, 8 * self.w
+        pk, K, w8, h = self.pack, self.K, 8 * self.w, self.h
         order = max(0, min(order, K))
-        qmax = w8 - 3 - self.h - (K + 1).bit_length() - (order * 2 if order else 0) - (K if order else 0)
-        q = self._q_for(lo, hi, qmax)
-        if q < 4:
-            return None
+        q = self._q_for(lo, hi, 64)
         X, a, r2 = self._scaled(lo, hi, q)
         if a + r2 > 1:
             return None
-        lim = Fraction(2) ** (w8 - 1)
-        half = Fraction(1, 2)
-        b = list(self.planes)
-        mag = [Fraction(2) ** self.h] * (K + 1)  # |b_i| <= mag_i (units of 2^-p)
-        er = [Fraction(0)] * (K + 1)  # |b_i - exact re-centred value| <= er_i (rounding only)
+        q2 = min(64, w8 - 4 - h - K)
+        if q2 < 8:
+            return None
+        G = self.planes
+        V, mags = [], []
         for k in range(order + 1):
-            for i in range(K - 1, k - 1, -1):
-                if mag[i + 1] * abs(X) + 2 ** (q - 1) >= lim:
-                    return None
-                b[i] = pk.floor_shift(b[i + 1] * X, q) + b[i]
-                mag[i] += a * mag[i + 1] + half
-                er[i] += a * er[i + 1] + half
-                if mag[i] >= lim:
-                    return None
-        # C = sum_(k <= order) |b_k| R_k + sum_(i > order) |G_i| Gamma_i, weights rounded up to qq bits
-        bsum = sum(mag[:order + 1], Fraction(0)) + (K + 1) * Fraction(2) ** self.h + 2 * (K + 2)
-        qq = w8 - 2 - self.Nc.bit_length() - log2_ceil(bsum)
-        qq = min(64, qq)
+            acc, tot = 0, 0
+            for i in range(k, K + 1):
+                e = q * (i - k) - q2  # S_ik = round(C(i,k) X^(i-k) 2^(q2 - q(i-k)))
+                v = comb(i, k) * X ** (i - k)
+                S_ik = v << -e if e <= 0 else (v + (1 << (e - 1))) >> e
+                if S_ik:
+                    acc += G[i] * S_ik
+                    tot += abs(S_ik)
+            if (tot << h) + (1 << q2) >= 1 << (w8 - 1):
+                return None
+            V.append(pk.floor_shift(acc, q2) if acc else 0)
+            mags.append(((tot << h) >> q2) + 1)
+        # C = sum_(k <= order) |V_k| R_k + sum_(i > order) |G_i| Gamma_i, weights rounded up to qq bits
+        bsum = sum(mags) + (K + 1) * (1 << h) + 2 * (K + 2)
+        qq = min(64, w8 - 2 - self.Nc.bit_length() - bsum.bit_length())
         if qq < 0:
             return None
         up = lambda x: -((-x.numerator << qq) // x.denominator)  # ceil(x 2^qq)
         C = 0
         for k in range(order + 1):
-            C += pk.absolute(b[k]) * up(r2 ** k)
+            if V[k]:
+                C += pk.absolute(V[k]) * up(r2 ** k)
         if K > order:
             A = self._abs_planes()
             ar = a + r2
@@ -307,9 +328,16 @@ class TaylorStore:
         S = [0] * M
         for r0, s in enumerate(sums):
             S[(low + r0) % M] = s
-        rnd = sum((er[k] * r2 ** k for k in range(order + 1)), Fraction(0))
-        err = self.eps + self.Nc * rnd / 2 ** self.p
+        per = self._domain_max() / 2 ** (q2 + 1) + Fraction(self.Nc, 2 ** (self.p + 1))
+        err = self.eps + per * sum((r2 ** k for k in range(order + 1)), Fraction(0))
         return S, 2 ** (self.p + qq), err
+
+    def _domain_max(self) -> Fraction:
+        """The largest class sum of ``sum_k |G_k| / 2^p`` (cached)."""
+        if getattr(self, "_dmax", None) is None:
+            S, den, _ = self.domain_bounds()
+            self._dmax = Fraction(max(S), den)
+        return self._dmax
 
     def domain_bounds(self):
         """``(S, den, err)``: ``T_j`` of the whole domain (hence of every sub-interval, by the
