@@ -19,7 +19,7 @@ from subdivcert import families
 from subdivcert.checker.classpoly import ClassPolys
 from subdivcert.checker.expansion import DifferenceFamily, class_rows
 from subdivcert.checker.packed import Packing, interleave
-from subdivcert.checker.rootfree import no_root_in
+from subdivcert.checker.rootfree import count_roots, no_root_in
 from subdivcert.checker.store import TaylorStore
 
 
@@ -185,6 +185,22 @@ def test_no_root_in_agrees_with_sympy(p, a, w):
         return
     lo, hi = F(a, 7), F(a + w, 7)
     assert no_root_in(p, lo, hi) == (not _sympy_has_root(p, lo, hi))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(-6, 6), min_size=1, max_size=4), st.lists(st.integers(-9, 9), min_size=0, max_size=4),
+       st.integers(-20, 20), st.integers(0, 30))
+def test_count_roots_agrees_with_sympy(roots, extra, a, w):
+    """Distinct real roots in a closed interval, with multiple roots and roots at the ends."""
+    p = sympy.Poly(sympy.prod([(X - sympy.Rational(r, 3)) for r in roots]) * (sympy.Poly(list(extra) or [1], X).as_expr() ** 2 + 1), X)
+    coeffs = [F(int(c.p), int(c.q)) for c in reversed(p.all_coeffs())]
+    lo, hi = F(a, 7), F(a + w, 7)
+    want = len({r for r in sympy.real_roots(p) if _rat(lo) <= r <= _rat(hi)})
+    assert count_roots(coeffs, lo, hi) == want
+
+
+def _rat(x):
+    return sympy.Rational(x.numerator, x.denominator)
 
 
 def test_no_root_in_needs_bisection_and_sturm():

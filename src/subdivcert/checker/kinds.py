@@ -11,7 +11,7 @@ from __future__ import annotations
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 
-from . import parse, symbol, tpoly
+from . import parse, rootfree, symbol, tpoly
 from .cover import CoverVerifier, dec
 from .expansion import DifferenceFamily
 from .result import CertificateFormatError, CheckResult, Reject
@@ -286,7 +286,7 @@ def _decimal_cell(text, what):
 
 
 def _count_half_open(p, a, b, include_a, include_b):
-    n = tpoly.count_roots(p, a, b) if a <= b else 0
+    n = rootfree.count_roots(p, a, b) if a <= b else 0
     if a <= b and not include_a and tpoly.evaluate(p, a) == 0:
         n -= 1
     if a < b and not include_b and tpoly.evaluate(p, b) == 0:
@@ -353,7 +353,7 @@ def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, whi
     out.checked.append(f"{which} end: every other class < 1 on the bracket (Taylor bound)")
     if not tpoly.evaluate(poly, t_in) < 0:
         raise Reject(f"{which} end: exact.poly is not < 0 at t_in")
-    nroots = tpoly.count_roots(poly, a, b)
+    nroots = rootfree.count_roots(poly, a, b)
     if nroots != 1:
         raise Reject(f"{which} end: exact.poly has {nroots} roots in the bracket (Sturm), need exactly 1")
     iso = parse.rlist(parse.field(ex, "isolating", "exact"), "exact.isolating", 2)
@@ -376,7 +376,7 @@ def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, whi
         raise Reject(f"{which} end: defining_poly is constant")
     if tpoly.divmod_poly(poly, dp)[1]:
         raise Reject(f"{which} end: defining_poly does not divide exact.poly")
-    if tpoly.count_roots(dp, iso[0], iso[1]) != 1:
+    if rootfree.count_roots(dp, iso[0], iso[1]) != 1:
         raise Reject(f"{which} end: defining_poly does not have exactly one root in the isolating interval (Sturm)")
     out.checked.append(f"{which} end: defining_poly | exact.poly; Sturm: one root of exact.poly in the bracket, "
                        f"one root of defining_poly in the isolating interval")
@@ -549,7 +549,7 @@ def check_range(obj, out):
     has_exact = any(isinstance(c, dict) and any(isinstance(c.get(w), dict) and "exact" in c[w] for w in ("lower", "upper"))
                     for c in comps)
     out.hypotheses[:] = ([H_NORM, H_DYN, H_TAYLOR, H_MONO, H_CONT] + ([H_STURM] if has_exact else [])
-                         + ([H_ROOTS] if ver.stats["roots"] else []))
+                         + ([H_ROOTS] if ver.stats["roots"] or has_exact else []))
     if not comps:
         out.claim = f"{nm}, C^{gamma} at l = {ell}: a range certificate with no component (nothing claimed inside)"
         return

@@ -13,6 +13,10 @@
    number of times, and finally Sturm's theorem (:func:`subdivcert.checker.tpoly.count_roots`),
    which counts the distinct roots in a closed interval exactly.
 
+:func:`count_roots` counts the distinct real roots in ``[a, b]`` the same way: an interval
+with one sign variation holds exactly one (simple) root, one with none holds none, and
+Sturm's theorem decides whatever the bounded bisection leaves open (e.g. a multiple root).
+
 Every step is exact integer/rational arithmetic; the bisection depth is speed only.
 """
 from __future__ import annotations
@@ -23,6 +27,7 @@ from math import comb, lcm
 from . import tpoly
 
 MAX_DEPTH = 6
+COUNT_DEPTH = 40  # bisections before count_roots falls back to Sturm
 
 
 def _trim(p: list[int]) -> list[int]:
@@ -108,3 +113,40 @@ def no_root_in(p: list[int], a: Fraction, b: Fraction) -> bool:
         todo.append((lo, mid, depth + 1))
         todo.append((mid, hi, depth + 1))
     return True
+
+
+def integer_poly(p) -> list[int]:
+    """A positive multiple of a rational polynomial with integer coefficients (same roots)."""
+    p = [Fraction(c) for c in p]
+    d = 1
+    for c in p:
+        d = lcm(d, c.denominator)
+    return _trim([int(c * d) for c in p])
+
+
+def count_roots(p, a: Fraction, b: Fraction) -> int:
+    """Number of distinct real roots of the non-zero polynomial ``p`` (rational or integer
+    coefficients, low degree first) in the closed interval ``[a, b]``, ``a <= b``."""
+    q = integer_poly(p)
+    if not q:
+        raise ValueError("count_roots of the zero polynomial")
+    a, b = Fraction(a), Fraction(b)
+    if len(q) == 1:
+        return 0
+    n = int(evaluate(q, a) == 0) + int(b != a and evaluate(q, b) == 0)
+    todo = [(a, b, 0)] if a < b else []
+    while todo:
+        lo, hi, depth = todo.pop()
+        v = variations(moebius(q, lo, hi))
+        if v == 0:
+            continue
+        if v == 1:
+            n += 1
+            continue
+        if depth >= COUNT_DEPTH:
+            return tpoly.count_roots([Fraction(x) for x in q], a, b)
+        mid = (lo + hi) / 2
+        n += evaluate(q, mid) == 0
+        todo.append((lo, mid, depth + 1))
+        todo.append((mid, hi, depth + 1))
+    return n

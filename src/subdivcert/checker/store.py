@@ -308,19 +308,21 @@ class TaylorStore:
         qq = min(64, w8 - 2 - self.Nc.bit_length() - bsum.bit_length())
         if qq < 0:
             return None
-        up = lambda x: -((-x.numerator << qq) // x.denominator)  # ceil(x 2^qq)
+        # integer weights: a = Ai / 2^Q, r'' = Ri / 2^Q (both dyadic), ceil(x 2^qq) of x = n / 2^(Q e)
+        Q = q + 8
+        Ai, Ri = abs(X) << 8, r2.numerator << (Q - r2.denominator.bit_length() + 1)
+        up = lambda n, e: -((-n << qq) >> (Q * e))
         C = 0
         for k in range(order + 1):
             if V[k]:
-                C += pk.absolute(V[k]) * up(r2 ** k)
+                C += pk.absolute(V[k]) * up(Ri ** k, k)
         if K > order:
             A = self._abs_planes()
-            ar = a + r2
-            pw_a = [a ** e for e in range(K + 1)]
-            pw_r = [r2 ** e for e in range(order + 1)]
+            pw_a = [Ai ** e for e in range(K + 1)]
+            pw_r = [Ri ** e for e in range(order + 1)]
             for i in range(order + 1, K + 1):
-                gam = ar ** i - sum((comb(i, k) * pw_a[i - k] * pw_r[k] for k in range(order + 1)), Fraction(0))
-                Gm = up(gam)
+                gam = (Ai + Ri) ** i - sum(comb(i, k) * pw_a[i - k] * pw_r[k] for k in range(order + 1))
+                Gm = up(gam, i)
                 if Gm:
                     C += A[i] * Gm
         sums = pk.fold(C, self.fam.M)
