@@ -49,7 +49,7 @@ from math import comb
 from .expansion import DifferenceFamily
 from .packed import interleave, ones, packing, rewidth
 
-TARGET_BITS = 40  # the store's error bound eps is about 2^-TARGET_BITS (speed only: a looser
+TARGET_BITS = 36  # the store's error bound eps is about 2^-TARGET_BITS (speed only: a looser
 # filter sends more classes to the exact tests, never changes a verdict)
 
 
@@ -166,7 +166,7 @@ class TaylorStore:
         Sint = max(sum(abs(a) + abs(b) for a, b in zip(U[0::2], V[0::2])),
                    sum(abs(a) + abs(b) for a, b in zip(U[1::2], V[1::2])))
         sbits = Sint.bit_length()
-        width = lambda hb: 4 * -(-(-(-(hb + sbits + 2) // 8) + extra_bytes) // 4)  # bytes, a multiple of 4
+        width = lambda hb: max(2, -(-(hb + sbits + 2) // 8) + extra_bytes)  # bytes
         rho_err: list[Fraction] = [Fraction(0)] * (l + 1)  # class-sum error introduced at each level
         p_prev = prec(0)
         hb = p_prev  # |G| <= 2^hb (verified or a priori)
@@ -285,7 +285,8 @@ class TaylorStore:
         X, a, r2 = self._scaled(lo, hi, q)
         if a + r2 > 1:
             return None
-        q2 = min(64, w8 - 4 - h - K)
+        # scalar precision: the scalar rounding adds <= A 2^-(q2+1) per class (A = largest domain class sum)
+        q2 = min(max(24, self.target + 8 + log2_ceil(self._domain_max() + 1)), w8 - 4 - h - K)
         if q2 < 8:
             return None
         G = self.planes
