@@ -3,7 +3,6 @@ orphans when its parent is killed (issue 11, target 4)."""
 from __future__ import annotations
 
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -66,16 +65,27 @@ def _alive(pid: int) -> bool:
         return False
 
 
+def _slow_certificate() -> dict:
+    """A norm certificate whose exact re-proof takes tens of seconds (N_16 of the 40-tap DFH 2n-point
+    scheme, n = 10): a worker busy with it outlives a killed parent unless it watches the parent."""
+    from subdivcert import families
+    from subdivcert.certificates import FORMAT, scheme_record
+
+    return {"format": FORMAT, "kind": "norm", "claim": "", "hypotheses": [],
+            "scheme": scheme_record(families.lookup("dfh2n:10")), "gamma": 7, "ell": 16, "norm": "1/2"}
+
+
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc (Linux)")
 def test_sigkill_of_the_parent_leaves_no_worker(tmp_path):
-    """Kill ``python -m subdivcert.checker --jobs 2`` with SIGKILL while its workers run: every
-    worker must exit by itself (it polls its parent every 0.2 s)."""
-    src = _some("clly2006", 1)
-    src = sorted(GENERATED.glob("clly2006/S4_C*.json")) or src
+    """Kill ``python -m subdivcert.checker --jobs 2`` with SIGKILL while its workers are busy: every
+    worker must exit by itself within a few seconds (it polls its parent every 0.2 s; without that
+    it would finish its tens-of-seconds task first)."""
+    import json
+
     files = []
-    for i in range(8):
-        dst = tmp_path / f"c{i}.json"
-        shutil.copy(src[i % len(src)], dst)
+    for i in range(2):
+        dst = tmp_path / f"slow{i}.json"
+        dst.write_text(json.dumps(_slow_certificate()))
         files.append(str(dst))
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1] / "src"))
     proc = subprocess.Popen([sys.executable, "-m", "subdivcert.checker", "--jobs", "2", *files],
@@ -88,11 +98,13 @@ def test_sigkill_of_the_parent_leaves_no_worker(tmp_path):
             assert proc.poll() is None, "the checker finished before it could be killed"
             workers = _children(proc.pid)
             time.sleep(0.05)
+        time.sleep(1.0)  # the workers are now inside their tasks
         os.kill(proc.pid, signal.SIGKILL)
         proc.wait(timeout=60)
-        deadline = time.monotonic() + 30  # hang guard: expected within ~0.2 s (the poll interval)
+        deadline = time.monotonic() + 5  # expected ~0.2 s (the poll interval); 5 s is the hang guard
         while any(_alive(w) for w in workers):
-            assert time.monotonic() < deadline, f"hang guard: workers {[w for w in workers if _alive(w)]} outlived their parent"
+            assert time.monotonic() < deadline, (f"hang guard (5 s, 25x the expected 0.2 s): workers "
+                                                 f"{[w for w in workers if _alive(w)]} outlived their parent")
             time.sleep(0.05)
     finally:
         if proc.poll() is None:

@@ -5,10 +5,13 @@ only the Python standard library and nothing from the rest of ``subdivcert``
 (``tests/test_checker.py`` enforces both by parsing every module with
 ``ast``).  It shares no code with the fast path and trusts none of its
 numbers: ``b_gamma`` is re-derived from the mask by exact synthetic division,
-``b^[l]`` by an exact Kronecker product in Python integers, and every bound
-(cover, outside, brackets, degenerate ends, exact endpoints with Sturm
-sequences) is recomputed in exact rationals.  Floats appear only in the
-printed claim text.
+``b^[l]`` by an exact Kronecker product in Python integers, and every test
+(cover, outside, brackets, degenerate ends, exact endpoints) is decided in exact
+integers and rationals: exact class polynomials (:mod:`.classpoly`), root
+exclusion and counting by Descartes' rule with Sturm as the fallback
+(:mod:`.rootfree`).  A fixed-point Taylor store with a proved error bound
+(:mod:`.store`, packed integers :mod:`.packed`) only decides which classes need
+their exact test.  No float is used anywhere.
 
 Public API:
 
@@ -16,7 +19,8 @@ Public API:
 * :func:`check_file` ``(path) -> CheckResult`` (raises
   :class:`CertificateFormatError`, a ``ValueError``, on unreadable input)
 * :func:`main` ``(argv) -> int``: ``python -m subdivcert.checker [PATH...]
-  [--all DIR] [--sample N] [--verbose]``; exit 0 / 1 / 2.
+  [--all DIR] [--sample N] [--jobs N] [--verbose]``; exit 0 / 1 / 2
+  (``--jobs``: :mod:`.parallel`, default all cores).
 
 What is proved: the mathematical claim of the certificate kind (norm equality,
 ``N_l < 1`` hence C^gamma, the parameter set's components with certified or
