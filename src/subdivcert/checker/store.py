@@ -11,35 +11,38 @@ It is built by the recursion ``C_lev(z, x) = b(z; x) C_(lev-1)(z^2, x)``, ``C_0 
 ``b(z; x) = sum_t (u_t + x v_t) z^t`` with ``u_t = b0_t + m0 b1_t`` and ``v_t = rho b1_t``
 (so ``C_l = b^[l]``), in packed integers (:mod:`.packed`): the even and the odd taps
 are two packed polynomials, each level is four Kronecker products per plane ``k``,
-and the fields are rounded to ``p_lev`` fractional bits after every level.
+and the fields are rounded to ``p_lev`` fractional bits after every level.  The field
+width of each level is chosen from a verified bound ``|G| <= 2^h`` of the level before
+(:meth:`Packing.bounded`, else the a-priori bound), so every packed operation is in range.
 
-**Error bound (*).**  Let ``CS_lev(a) = max_j sum_{n = j mod 2^lev} sum_k |a_{n,k}|``.
-For ``n = t + 2m`` the class of ``n`` mod ``2^lev`` fixes the parity of ``t`` and the
-class of ``m`` mod ``2^(lev-1)``, so ``CS_lev(b * a(z^2)) <= S_b CS_(lev-1)(a)`` with
-``S_b = max over parities of sum_t (|u_t| + |v_t|)`` (``|x| <= 1``).  With rounded
-taps ``b^`` (``= b`` when they are dyadic, the usual case) and the computed values
-``g = G/2^p``: ``e_lev = rho_lev + (b^ - b) * g_(lev-1)(z^2) + b * e_(lev-1)(z^2)``, the
-rounding ``|rho_lev| <= 2^(-p_lev - 1)`` in each of at most ``Nc_lev (K_lev + 1)`` fields of a
-class (``Nc_lev`` = ceil(fields / 2^lev), ``K_lev`` = top plane), so
+**Error bound (*).**  Let ``CS_m(a) = max_j sum_{n = j mod 2^m} sum_k |a_{n,k}|`` and
+``A_m = CS_m(b^[m])`` (exact coefficients; the Taylor bound of the whole domain at level m).
+A perturbation ``d`` of level ``lev`` reaches level ``m`` as ``b^[m-lev](z) d(z^(2^(m-lev)))``;
+for ``n = t + 2^(m-lev) s`` the class of n fixes the class of t mod ``2^(m-lev)`` and that of
+s mod ``2^lev``, so ``CS_m <= A_(m-lev) CS_lev(d)``, and likewise ``A_(a+b) <= A_a A_b``.  The
+rounding at level lev is ``<= 2^(-p_lev-1)`` in each of at most ``Nc_lev (K_lev + 1)`` fields of a
+class (``Nc_lev`` = ceil(fields / 2^lev), ``K_lev`` = top plane); rounded taps ``b^`` (``= b``
+when they are dyadic, the usual case) add ``S_Delta CS_(lev-1)(|g|)``.  So
 
-    eps_lev = Nc_lev (K_lev + 1) 2^(-p_lev-1) + S_Delta CS_(lev-1)(|g|) + S_b eps_(lev-1),
+    eps_m = sum_(lev <= m) (Nc_lev (K_lev + 1) 2^(-p_lev-1) + S_Delta CS_(lev-1)(|g|)) A_(m-lev),
 
-with ``CS_(lev-1)(|g|) <= Nc (K + 1) 2^(h - p)`` from the verified field bound
-``|G| <= 2^h``.  All of it is exact rational arithmetic.
+and ``A_m <= (largest class sum of the computed |G|) + eps_m`` a posteriori; for the levels
+not computed that way, the submultiplicative bound, or ``S_b^m`` with
+``S_b = max over parities of sum_t (|u_t| + |v_t|)``.  All of it is exact rational arithmetic.
+The precision ``p_lev`` is chosen from these bounds (speed only: ``eps`` is what is used).
 
 **Bounds on a sub-interval** (:meth:`TaylorStore.upper_bounds`).  For an entry
 ``[lo, hi]`` inside the domain, let ``x^`` be a dyadic point near its scaled midpoint
 and ``r''`` a radius with ``[x^ - r'', x^ + r''] ⊇`` the scaled entry.  The monotonicity
 lemma (:mod:`.cover`) and the Taylor expansion about the store centre give, for the
-contract's Taylor bound ``T_j`` of the entry,
+contract's Taylor bound ``T_j`` of the entry and any order ``o``,
 
-    T_j <= sum_{n in j} ( |c_n(x^)| + sum_{k>=1} |D_{n,k}| ((|x^| + r'')^k - |x^|^k) ),
+    T_j <= sum_{n in j} ( sum_(k <= o) |d''_{n,k}| r''^k + sum_i |D_{n,i}| gamma_i ),
 
-and with the store values in place of ``D``, the error is at most
-``sum_{n in j} sum_k |e_{n,k}| (|x^| + r'')^k <= eps`` when ``|x^| + r'' <= 1``, plus the
-rounding of the packed Horner evaluation (``Nc K / 2`` units of ``2^-p``).
-Field widths are checked before every step that needs them (:meth:`Packing.bounded`);
-a store whose fields outgrow the width raises :class:`StoreOverflow` and is rebuilt wider.
+``d''`` the Taylor coefficients at ``x^`` and ``gamma_i = (|x^| + r'')^i - sum_(k <= o) C(i,k)
+|x^|^(i-k) r''^k``.  With the store values in place of ``D`` the error is at most
+``sum_{n in j} sum_i |e_{n,i}| (|x^| + r'')^i <= eps`` when ``|x^| + r'' <= 1``, plus the rounding
+of the packed re-centring (stated there).
 """
 from __future__ import annotations
 
@@ -54,7 +57,7 @@ TARGET_BITS = 36  # the store's error bound eps is about 2^-TARGET_BITS (speed o
 
 
 class StoreOverflow(ArithmeticError):
-    """Internal: a field outgrew the packing width (the store is rebuilt wider)."""
+    """A store that cannot be built (reserved; callers then use the exact path)."""
 
 
 def log2_ceil(x: Fraction) -> int:
@@ -96,7 +99,7 @@ class TaylorStore:
     Precondition: ``fam`` is a :class:`DifferenceFamily`; ``lo <= hi``.  Attributes:
     ``m0, rho`` (the domain ``[m0 - rho, m0 + rho]``), ``p`` (fractional bits), ``K``
     (top plane), ``planes`` (packed ``G_k``), ``eps`` (the bound (*)), ``Nc``.
-    Raises :class:`StoreOverflow` only after the widest attempt.
+    Every packed operation is in range by construction (verified field bounds choose the widths).
     """
 
     def __init__(self, fam: DifferenceFamily, lo: Fraction, hi: Fraction, target: int = TARGET_BITS, at=None):
@@ -106,14 +109,7 @@ class TaylorStore:
         else:
             self.m0, self.rho = _dyadic_domain(Fraction(lo), Fraction(hi))
         self.target = target
-        extra = 0
-        for _ in range(6):
-            try:
-                self._build(extra)
-                return
-            except StoreOverflow:
-                extra += 4
-        raise StoreOverflow("the fixed-point store did not fit in the widest packing tried")
+        self._build(0)
 
     # ---------------------------------------------------------------- building
     def _taps(self):
