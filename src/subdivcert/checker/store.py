@@ -134,6 +134,7 @@ class TaylorStore:
         Nc = [-(-nz[lev] // (1 << lev)) for lev in range(l + 1)]
         Kl = [min(lev, K) for lev in range(l + 1)]
         A: dict[int, Fraction] = {}  # A[m] >= max class sum of sum_k |D^(m)_{n,k}| (levels m computed so far)
+        Acomp: dict[int, Fraction] = {}  # the same for the computed values G^(m) / 2^p
 
         def amp(n: int) -> Fraction:
             """An upper bound of A_n: computed, or submultiplicative (A_(a+b) <= A_a A_b), or S_b^n."""
@@ -207,7 +208,8 @@ class TaylorStore:
                 new.append(G)
             rho_err[lev] = Fraction(Nc[lev] * (Kl[lev] + 1), 2 ** (p_lev + 1)) if s else Fraction(0)
             if SD:
-                csg = A.get(lev - 1, Fraction(Nc[lev - 1] * (Kl[lev - 1] + 1)) * Fraction(2) ** (hb - p_prev))
+                # class sums of the computed |g| at level lev - 1 (not of the exact values)
+                csg = Acomp.get(lev - 1, Fraction(Nc[lev - 1] * (Kl[lev - 1] + 1)) * Fraction(2) ** (hb - p_prev))
                 rho_err[lev] += SD * csg
             planes, p_prev, hb, w = new, p_lev, h, w_next
             pk = packing(nout, w)
@@ -215,7 +217,8 @@ class TaylorStore:
                 if hb + (Nc[lev] * (Kl[lev] + 1)).bit_length() < 8 * w:
                     sums = pk.fold(sum(pk.absolute(G) for G in planes), 1 << lev)
                     eps_lev = sum((rho_err[i] * amp(lev - i) for i in range(1, lev + 1)), Fraction(0))
-                    A[lev] = min(amp(lev), Fraction(max(sums), 2 ** p_lev) + eps_lev)
+                    Acomp[lev] = Fraction(max(sums), 2 ** p_lev)
+                    A[lev] = min(amp(lev), Acomp[lev] + eps_lev)
         self.planes = planes
         self.p = p_prev
         self.w = w
