@@ -212,3 +212,24 @@ def test_no_root_in_needs_bisection_and_sturm():
     r = [int(x) for x in reversed(sympy.Poly((X ** 2 + 1) * (X ** 2 - X + 1), X).all_coeffs())]
     assert no_root_in(r, F(-10), F(10))
     random.seed(1)
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.sampled_from(CASES), st.integers(-30, 30), st.integers(1, 13))
+def test_point_store_with_rounded_taps(case, a, d):
+    """A point store at a non-dyadic t (taps rounded, the S_Delta term of the error bound): its
+    values are within eps of the exact b(t)^[l] (class sums), so its bounds are rigorous."""
+    fam, poly = _model(*case)
+    t = F(a, 7 * d)
+    stor = TaylorStore(fam, t, t, at=t)
+    M = fam.M
+    vals = stor.pack.fields(stor.planes[0])
+    err, exact = {}, {}
+    for n, p in poly.items():
+        v = sum(c * t ** k for k, c in enumerate(p))
+        err[n % M] = err.get(n % M, F(0)) + abs(F(vals[n - fam.lowest], 2 ** stor.p) - v)
+        exact[n % M] = exact.get(n % M, F(0)) + abs(v)
+    assert max(err.values()) <= stor.eps
+    S, den, e = stor.upper_bounds(t, t)
+    for j in range(M):
+        assert exact.get(j, 0) <= F(S[j], den) + e <= exact.get(j, 0) + 2 * e
