@@ -91,7 +91,9 @@ def _collect(dirs) -> tuple[list[Path], int]:
     return out, skipped
 
 
-def main(argv=None) -> int:
+def main(argv=None, progress=None) -> int:
+    """Run the checker on ``argv``; ``progress(i, n, path)`` (optional, display only)
+    is called before each file is re-proved."""
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = _parser().parse_args(argv)
@@ -124,11 +126,14 @@ def main(argv=None) -> int:
         n_all = len(paths)
         paths = sample(paths, args.sample)
         print(f"sample: {len(paths)} of {n_all} certificate files (spread over folders and kinds)")
+    results = parallel.results(paths, args.jobs)  # in the order of paths (--jobs: several at a time)
     n_ok = n_fail = n_bad = 0
     hyps: list[str] = []
-    for p, get in parallel.results(paths, args.jobs):
+    for i, p in enumerate(paths):
+        if progress is not None:
+            progress(i, len(paths), p)
         try:
-            res = get()
+            res = next(results)[1]()
         except CertificateFormatError as e:
             n_bad += 1
             print(f"UNREADABLE {e}")
