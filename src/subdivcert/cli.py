@@ -605,8 +605,6 @@ def cmd_check(args, extra) -> int:
         if args.sample < 1:
             raise UsageError(f"--sample must be >= 1 (got {args.sample})")
         argv += ["--sample", str(args.sample)]
-    if args.jobs is not None:
-        argv += ["--jobs", str(args.jobs)]
     argv += extra
     if not argv:
         raise UsageError("give certificate files, --all DIR or --sample N")
@@ -703,7 +701,6 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("paths", nargs="*", metavar="PATH")
     a.add_argument("--all", metavar="DIR", help="every certificate under DIR")
     a.add_argument("--sample", type=int, metavar="N", help="a deterministic sample of N certificates")
-    a.add_argument("--jobs", "-j", type=int, metavar="N", help="check N files at a time (default: all cores)")
     return p
 
 
