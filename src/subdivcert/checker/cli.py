@@ -1,4 +1,4 @@
-"""``python -m subdivcert.checker [PATH...] [--all DIR] [--claims CSV] [--sample N] [--quiet | --verbose] [--json]``.
+"""``python -m subdivcert.checker [PATH...] [--all DIR] [--claims CSV] [--sample N] [--jobs N] [--quiet | --verbose] [--json]``.
 
 * a PATH that is a directory means ``--all PATH``;
 * ``--all DIR`` accounts for every file of the tree (:mod:`.tree`: MANIFEST.json verified,
@@ -20,8 +20,8 @@ import sys
 from pathlib import Path
 
 from . import claims as claims_mod
-from . import tree
-from .core import FORMAT, check_file
+from . import parallel, tree
+from .core import FORMAT
 from .kinds import KINDS
 from .result import CertificateFormatError
 
@@ -60,55 +60,45 @@ def add_arguments(p) -> None:
     p.add_argument("--claims", metavar="CSV", action="append", default=[],
                    help="tie every ledger row that names a certificate to it (without --all: to the file contents, no re-proof)")
     p.add_argument("--sample", type=int, metavar="N",
-                   help="re-prove a deterministic sample of about N certificates (see sample()); without paths it samples ./generated")
+                   help="re-prove a deterministic sample of exactly N certificates, spread over folders and kinds (see sample()); "
+                        "without paths it samples ./generated")
+    p.add_argument("--jobs", "-j", type=int, metavar="N", default=None,
+                   help="re-prove N files at a time in worker processes (default: all cores; 1: in this process)")
     p.add_argument("--verbose", "-v", action="store_true", help="also print every re-proved sub-claim")
     p.add_argument("--quiet", "-q", action="store_true", help="print only failures and a one-line total")
     p.add_argument("--json", action="store_true", help=f"one JSON summary on stdout (schema {SCHEMA}), one entry per file")
 
 
-def _name_of(path: Path) -> str:
+def _kind_of(path: Path) -> str:
     try:
         obj = json.loads(path.read_text("utf-8"))
-        rec = obj.get("family") or obj.get("scheme") or {}
-        return str(rec.get("name", ""))
+        return str(obj.get("kind", ""))
     except Exception:
         return ""
 
 
-_CLLY = re.compile(r"^clly:(\d+)$")
-
-
-def must_include(name: str) -> bool:
-    """Files always re-proved by ``--sample``: CLLY ``clly:L`` with L <= 4 and every DFH file."""
-    m = _CLLY.match(name)
-    return bool(m and int(m.group(1)) <= 4) or name.startswith("dfh")
-
-
 def sample(paths: list[Path], n: int) -> list[Path]:
-    """Deterministic: the must-include files, plus ``n - #must`` evenly spaced ones of
-    the remaining sorted paths (``i * len // k`` for ``i < k``)."""
-    paths = sorted(paths)
-    names = {p: _name_of(p) for p in paths}
-    must = [p for p in paths if must_include(names[p])]
-    rest = [p for p in paths if p not in set(must)]
-    k = max(0, min(n - len(must), len(rest)))
-    picked = [rest[i * len(rest) // k] for i in range(k)] if k else []
-    return sorted(set(must) | set(picked))
+    """Exactly ``min(n, len(paths))`` files, deterministic and spread over kinds and papers.
 
-
-class _Out:
-    """Text output honouring --quiet / --json (JSON is assembled and printed once at the end)."""
-
-    def __init__(self, quiet: bool, as_json: bool):
-        self.quiet, self.json = quiet, as_json
-
-    def info(self, line: str) -> None:
-        if not (self.quiet or self.json):
-            print(line)
-
-    def fail(self, line: str) -> None:
-        if not self.json:
-            print(line)
+    The files are grouped by (folder, kind); the groups take turns (sorted order) until n
+    files are chosen, and each group's files are taken evenly spaced in sorted order."""
+    paths = sorted(set(paths))
+    groups: dict[tuple[str, str], list[Path]] = {}
+    for p in paths:
+        groups.setdefault((str(p.parent), _kind_of(p)), []).append(p)
+    keys = sorted(groups)
+    quota = {k: 0 for k in keys}
+    left = min(n, len(paths))
+    while left:
+        for k in keys:
+            if left and quota[k] < len(groups[k]):
+                quota[k] += 1
+                left -= 1
+    out = []
+    for k in keys:
+        g, q = groups[k], quota[k]
+        out += [g[(2 * i + 1) * len(g) // (2 * q)] for i in range(q)]
+    return sorted(out)
 
 
 def main(argv=None, prog: str = "python -m subdivcert.checker", progress=None) -> int:
@@ -137,6 +127,9 @@ def run(args, prog: str = "python -m subdivcert.checker", progress=None) -> int:
         return 2
     if args.sample is not None and args.sample < 1:
         _err(prog, "--sample must be >= 1")
+        return 2
+    if getattr(args, "jobs", None) is not None and args.jobs < 1:
+        _err(prog, "--jobs must be >= 1")
         return 2
     files, dirs = [], list(args.all)
     for p in args.paths:
@@ -179,18 +172,19 @@ def run(args, prog: str = "python -m subdivcert.checker", progress=None) -> int:
     if args.sample is not None and paths:
         n_all = len(paths)
         paths = sample(paths, args.sample)
-        out.info(f"sample: {len(paths)} of {n_all} certificate files (clly:L with L <= 4 and DFH files always included)")
+        out.info(f"sample: {len(paths)} of {n_all} certificate files (spread over folders and kinds)")
 
     # 2. re-prove
     n_ok = n_fail = n_bad = 0
     results = {}
     explicit = {Path(p) for p in files}
+    proofs = parallel.results(paths, getattr(args, "jobs", None))  # in the order of paths (--jobs: several at a time)
     for i, p in enumerate(paths):
         if progress is not None:
             progress(i, len(paths), p)
         entry = {"path": str(p)}
         try:
-            res = check_file(p)
+            res = next(proofs)[1]()
         except CertificateFormatError as e:
             entry.update(status="unreadable", reasons=[str(e)])
             report["files"].append(entry)
