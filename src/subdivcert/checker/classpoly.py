@@ -11,11 +11,13 @@ the same integers as :func:`.expansion.class_rows` at ``(c, r)`` (tested).  From
 * outside (a): ``sum_n max(0, |D_{n,0}| - sum_{k>=1} |D_{n,k}|)``;
 * cover (b), signed: with ``F = {n : |D_{n,0}| > sum_{k>=1} |D_{n,k}|}`` (the sign of ``c_n`` is
   fixed on the interval), ``U = sum_{n not in F} sum_k |D_{n,k}|`` and
-  ``P(x) = sum_{n in F} sgn(D_{n,0}) D_n(x)``: ``P(x) < bound - U`` on ``[-1, 1]``;
+  ``P(x) = sum_{n in F} sgn(D_{n,0}) D_n(x)``: ``P(0) < bound - U`` and ``P - (bound - U)`` has no
+  root in the open ``(-1, 1)``, so ``P <= bound - U`` on ``[-1, 1]``;
 * outside (b), sign vector: ``eps_n = sgn D_{n,0} = sgn c_n(c)``, ``Q(x) = sum_n eps_n D_n(x)``:
-  ``Q - lbound`` has no root on ``[-1, 1]`` and ``Q(0) >= lbound``.
+  ``Q(0) > lbound`` and ``Q - lbound`` has no root in the open ``(-1, 1)``, so ``Q >= lbound`` on
+  ``[-1, 1]`` (an end point may be a root: an outside entry may reach a degenerate end).
 
-The polynomial inequalities are decided exactly by :func:`.rootfree.no_root_in`.
+The polynomial inequalities are decided exactly by :func:`.rootfree.no_root_in_open`.
 """
 from __future__ import annotations
 
@@ -23,7 +25,7 @@ from fractions import Fraction
 from math import lcm
 
 from .expansion import DifferenceFamily, class_rows
-from .rootfree import no_root_in
+from .rootfree import no_root_in_open
 
 
 class ClassPolys:
@@ -105,10 +107,11 @@ class ClassPolys:
                     P[k] += s * row[k]
             else:
                 U += sum(map(abs, row))
-        # P(x) / S < bound - U / S  <=>  R(x) = P(x) den - (num S - U den) < 0 on [-1, 1]
+        # P(x) / S <= bound - U / S on [-1, 1]  <=  R(x) = P(x) den - (num S - U den): R(0) < 0 and no root in
+        # the open (-1, 1) (then R < 0 there and R <= 0 at the ends, by continuity)
         R = [x * bound.denominator for x in P]
         R[0] -= bound.numerator * S - U * bound.denominator
-        ok = _value(R, -1) < 0 and no_root_in(R, Fraction(-1), Fraction(1))
+        ok = R[0] < 0 and no_root_in_open(R, Fraction(-1), Fraction(1))
         return ok, "b", Fraction(T, S)
 
     def outside_ok(self, j: int, lo: Fraction, hi: Fraction, lb: Fraction) -> str | None:
@@ -124,16 +127,12 @@ class ClassPolys:
                 s = 1 if row[0] > 0 else -1
                 for k in range(L1):
                     Q[k] += s * row[k]
-        # Q(x) / S >= lb  <=>  R(x) = Q(x) den - num S >= 0; need R(0) >= 0 and no root on [-1, 1]
+        # Q(x) / S >= lb on [-1, 1]  <=  R(x) = Q(x) den - num S: R(0) > 0 and no root in the open (-1, 1)
+        # (then R > 0 there and R >= 0 at the ends: an end may be a root, e.g. a degenerate end where N = 1)
         R = [x * lb.denominator for x in Q]
         R[0] -= lb.numerator * S
-        if R[0] >= 0 and no_root_in(R, Fraction(-1), Fraction(1)):
+        if R[0] > 0 and no_root_in_open(R, Fraction(-1), Fraction(1)):
             return "b"
         return None
 
 
-def _value(p: list[int], x: int) -> int:
-    v = 0
-    for c in reversed(p):
-        v = v * x + c
-    return v

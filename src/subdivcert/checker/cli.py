@@ -101,6 +101,21 @@ def sample(paths: list[Path], n: int) -> list[Path]:
     return sorted(out)
 
 
+class _Out:
+    """Text output honouring --quiet / --json (JSON is assembled and printed once at the end)."""
+
+    def __init__(self, quiet: bool, as_json: bool):
+        self.quiet, self.json = quiet, as_json
+
+    def info(self, line: str) -> None:
+        if not (self.quiet or self.json):
+            print(line)
+
+    def fail(self, line: str) -> None:
+        if not self.json:
+            print(line)
+
+
 def main(argv=None, prog: str = "python -m subdivcert.checker", progress=None) -> int:
     """Run the checker on ``argv``; ``progress(i, n, path)`` (optional, display only) is called
     before each file is re-proved."""

@@ -115,6 +115,53 @@ def no_root_in(p: list[int], a: Fraction, b: Fraction) -> bool:
     return True
 
 
+def _strip(c: list[int]) -> list[int]:
+    """Drop zero coefficients at both ends (factors ``y`` and a lowered degree: after the Moebius map
+    these are the roots exactly at the interval's ends, ``y = 0`` and ``y = oo``)."""
+    i, j = 0, len(c)
+    while i < j and c[i] == 0:
+        i += 1
+    while j > i and c[j - 1] == 0:
+        j -= 1
+    return c[i:j]
+
+
+def no_root_in_open(p: list[int], a: Fraction, b: Fraction) -> bool:
+    """True iff the integer polynomial ``p`` has no real root in the OPEN interval ``(a, b)``
+    (roots exactly at ``a`` or ``b`` are allowed).  Precondition ``a < b``, ``p`` not zero.
+
+    Descartes after the Moebius map ``x = (a + b y)/(1 + y)`` counts the roots in ``(a, b)``
+    (``y in (0, oo)``); a root at ``a`` or ``b`` only makes the transformed coefficients start or
+    end with zeros, which are stripped.  Bisection at interior points that are not roots, and
+    Sturm's count minus the end-point roots as the last resort, as in :func:`no_root_in`."""
+    p = _trim(p)
+    if not p:
+        return False
+    if len(p) == 1:
+        return True
+    a, b = Fraction(a), Fraction(b)
+    todo = [(a, b, 0)]
+    while todo:
+        lo, hi, depth = todo.pop()
+        v = variations(_strip(moebius(p, lo, hi)))
+        if v == 0:
+            continue
+        if v % 2 == 1:
+            return False
+        if depth >= MAX_DEPTH:
+            n = tpoly.count_roots([Fraction(x) for x in p], lo, hi)
+            n -= int(evaluate(p, lo) == 0) + int(evaluate(p, hi) == 0)
+            if n > 0:
+                return False
+            continue
+        mid = (lo + hi) / 2
+        if evaluate(p, mid) == 0:
+            return False
+        todo.append((lo, mid, depth + 1))
+        todo.append((mid, hi, depth + 1))
+    return True
+
+
 def integer_poly(p) -> list[int]:
     """A positive multiple of a rational polynomial with integer coefficients (same roots)."""
     p = [Fraction(c) for c in p]
