@@ -78,9 +78,9 @@ def _samples(rec, window):
     pts = {a, b, (a + b) / 2}
     for comp in rec.get("components", []):
         cov = comp["cover"]
-        for lo, hi, _ in (cov[0], cov[len(cov) // 2], cov[-1]):
+        for lo, hi, *_ in (cov[0], cov[len(cov) // 2], cov[-1]):
             pts.add((Fraction(lo) + Fraction(hi)) / 2)
-    for lo, hi, _ in rec.get("outside", [])[:6]:
+    for lo, hi, *_ in rec.get("outside", [])[:6]:
         pts.add((Fraction(lo) + Fraction(hi)) / 2)
     return sorted(pts)
 
@@ -90,7 +90,7 @@ def _verdict_at(rec, t):
     for comp in rec.get("components", []):
         if Fraction(comp["cover"][0][0]) <= t <= Fraction(comp["cover"][-1][1]):
             return "in"
-    for lo, hi, _ in rec.get("outside", []):
+    for lo, hi, *_ in rec.get("outside", []):
         if Fraction(lo) <= t <= Fraction(hi):
             return "out"
     return None
