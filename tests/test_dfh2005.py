@@ -157,10 +157,9 @@ def test_2n_point_properties(n):
         assert hb.exact == "2" and hb.lower.value == hb.upper.value == 2
     elif n == 2:  # exact: 2 - log2(9/16) = 2.83007 > 2.67 (`improved`); norms alone with l <= 16: 2.6357 < 2.67
         assert hb.exact == "2 - log2(9/16)" and r["lb16"].value < pub < hb.lower.value
-    else:  # n = 3: the invariant polytope (subdivcert.regularity) brackets alpha = 3.5772329... within 3e-7, above the
-        # printed lower bound 3.51 (`improved`); norms alone (l <= 16) give 3.4944 < 3.51
-        assert pub < hb.lower.value < hb.upper.value < hb.lower.value + Fraction(1, 10 ** 6)
-        assert hb.lower.method == "polytope" and r["lb16"].value < pub
+    else:  # n = 3: §5's table uses norms and spectral radii (the polytope side is the regularity producer's, which
+        # brackets alpha = 3.5772329... within 3e-7: tests/test_regularity*.py); norms alone (l <= 16) give 3.4944 < 3.51
+        assert hb.lower.method == "norm" and r["lb16"].value < pub < hb.upper.value
         assert hb.upper.value < hb.lower.gamma + 1  # the class is exactly C^gamma
 
 

@@ -34,6 +34,7 @@ from .store import StoreOverflow, TaylorStore
 
 PER_CLASS_MAX = 48  # up to this many open classes: one-class store bounds instead of an all-class pass
 HULL_ORDER = 4  # a run of entries is bounded on its hull only if that needs at most this re-centring order
+LEAF_RUN = 24  # runs of at most this many entries are checked entry by entry (speed only)
 OUTSIDE_TRIES = 8  # classes tried exactly per outside entry before the complete candidate list
 
 
@@ -130,11 +131,17 @@ class CoverVerifier:
 
         if classes is None or len(classes) > PER_CLASS_MAX:
             cand = range(M) if classes is None else classes
-            open_ = packed(self._order_for(st, lo, hi), cand)
+            # order 0 first (the value at the centre and a tail bound: the cheapest pass, and the bound
+            # the producer itself settles its cold classes with), a re-centring of higher order only
+            # when too many classes stay open
+            open_ = packed(0, cand)
             if open_ is None:
-                open_ = packed(0, cand)
-                if open_ is None:
-                    return None
+                return None
+            order = self._order_for(st, lo, hi)
+            if len(open_) > PER_CLASS_MAX and order > 0:
+                again = packed(order, open_)
+                if again is not None:
+                    open_ = again
             classes = open_
             if len(classes) > 4 * PER_CLASS_MAX:
                 return classes
@@ -174,6 +181,10 @@ class CoverVerifier:
 
     def _node(self, st, cover, items, classes, what, hints):
         lo, hi = cover[items[0]][0], cover[items[-1]][1]
+        if len(items) <= LEAF_RUN:  # a short run (coarse v1.1 covers): one cheap pass per entry beats hull passes
+            for i in items:
+                self._leaf(st, cover, i, classes, what, hints[i])
+            return
         if len(items) > 3 and self._order_for(st, lo, hi) > HULL_ORDER:  # a wide run: no hull pass, split
             h = len(items) // 2
             self._node(st, cover, items[:h], classes, what, hints)

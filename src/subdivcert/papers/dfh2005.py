@@ -1054,7 +1054,10 @@ def _sec5_task(n: int) -> dict:
     rd = reproduction_degree(s)
     tau = parametrization_shift(s)
     st = convergence_study(s, "sin", ks=(2, 3, 4, 5), tau=tau, expected_order=2 * n, dps=max(60, 4 * n + 40))
-    hb = holder_bounds(s)
+    # norms and spectral radii, and the (two-vertex) invariant polytope for n <= 2 only: the polytope side of
+    # R_H for larger n is the regularity producer's (regularity_dfh.csv, certificates/regularity/, ledger
+    # REGULARITY dfh-RH-n*), not computed twice
+    hb = holder_bounds(s, polytope=n <= 2)
     lb16 = hb.lower if hb.lower is None or hb.lower.method == "norm" else lower_bound(s, 16)
     ext = None
     pv = Fraction(PUB_RH[n])
