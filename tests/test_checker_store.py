@@ -151,6 +151,12 @@ def test_store_bounds_are_rigorous_and_within_the_stated_error(case, a, wd, p1, 
             assert F(S[j], den) + e >= T.get(j, 0)
     for j in range(M):
         assert stor.class_upper(j, s1, s2) >= T.get(j, 0)
+    n1, n2 = s1, s1 + (hi - lo) / 2 ** (12 + p2 % 9)  # a narrow entry (the suffix-sum tail)
+    T = _taylor_bounds(poly, ell, n1, n2)
+    for order in (0, 1):
+        S, den, e = stor.upper_bounds(n1, n2, order)
+        for j in range(M):
+            assert F(S[j], den) + e >= T.get(j, 0)
     # (3) tightness on a dyadic sub-interval of the store's domain
     t1, t2 = m0 + rho * F(p1 - 32, 64) / 2, m0 + rho * F(p1 - 32, 64) / 2 + rho * F(1 + p2 % 8, 64)
     T = _taylor_bounds(poly, ell, t1, t2)

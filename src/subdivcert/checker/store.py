@@ -320,11 +320,16 @@ class TaylorStore:
             A = self._abs_planes()
             pw_a = [Ai ** e for e in range(K + 1)]
             pw_r = [Ri ** e for e in range(order + 1)]
-            for i in range(order + 1, K + 1):
-                gam = (Ai + Ri) ** i - sum(comb(i, k) * pw_a[i - k] * pw_r[k] for k in range(order + 1))
-                Gm = up(gam, i)
-                if Gm:
-                    C += A[i] * Gm
+            Gms = [up((Ai + Ri) ** i - sum(comb(i, k) * pw_a[i - k] * pw_r[k] for k in range(order + 1)), i)
+                   for i in range(order + 1, K + 1)]
+            if r2 <= Fraction(1, 2 ** 10):  # a narrow entry: the tail is tiny, take it as max weight x suffix sum
+                g = max(Gms)
+                if g:
+                    C += self._abs_suffix(order + 1) * g
+            else:
+                for i, Gm in zip(range(order + 1, K + 1), Gms):
+                    if Gm:
+                        C += A[i] * Gm
         sums = pk.fold(C, self.fam.M)
         M, low = self.fam.M, self.fam.lowest
         S = [0] * M
@@ -333,6 +338,16 @@ class TaylorStore:
         per = self._domain_max() / 2 ** (q2 + 1) + Fraction(self.Nc, 2 ** (self.p + 1))
         err = self.eps + per * sum((r2 ** k for k in range(order + 1)), Fraction(0))
         return S, 2 ** (self.p + qq), err
+
+    def _abs_suffix(self, i: int) -> int:
+        """``sum_(k >= i) |G_k|`` (packed, non-negative fields; cached)."""
+        if getattr(self, "_suf", None) is None:
+            A = self._abs_planes()
+            suf = [0] * (self.K + 2)
+            for k in range(self.K, -1, -1):
+                suf[k] = suf[k + 1] + A[k]
+            self._suf = suf
+        return self._suf[i]
 
     def _domain_max(self) -> Fraction:
         """The largest class sum of ``sum_k |G_k| / 2^p`` (cached)."""
