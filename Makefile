@@ -51,7 +51,7 @@ report: $(STAMP)
 	$(PY) -m subdivcert.report build/report.pdf
 
 verify-all: $(STAMP)
-	$(PY) -m subdivcert check --all generated
+	$(PY) -m subdivcert check --all generated --jobs $(JOBS)
 
 # regenerate into a temporary folder, re-prove, diff against generated/ (docs/ci.md);
 # e.g. make ci-certificates CI_ARGS="--only core"
