@@ -34,6 +34,13 @@ is its last printed digit, an integer or ``p/q`` is exact, ``u = 0``):
   a degenerate end, or a bracket whose outer point is within ``u``), never a window cut;
 * ``P_0 = d``: the interval ``(-d, d)`` lies in a component and ``d`` is within ``u`` of the
   nearer end (Theorem 2's omega_0, truncated toward the inside).
+
+Hölder rows (the statement says "Hölder"): ``ours`` is ``exactly E`` (a named ``holder``
+certificate states the closed form E, which that kind re-derives; or E rational with a proved
+lower bound >= E and upper bound <= E) or ``[A, B]``: A is a proved lower bound of alpha
+truncated down (within one unit of it), B a proved upper bound truncated up; lower bounds come
+from ``polytope``/``holder`` certificates or from a smoothness certificate's norm
+(``alpha >= gamma + min(1, -log2(N_l)/l)``), upper bounds from ``spectral``/``holder``.
 """
 from __future__ import annotations
 
@@ -88,6 +95,9 @@ class Facts:
     inside: bool = False          # proves C^gamma somewhere
     t: Fraction | None = None     # point
     components: list = field(default_factory=list)  # [(lower End, upper End)]
+    alpha_lo: Fraction | None = None   # Hölder: a proved lower bound of alpha (polytope / holder)
+    alpha_hi: Fraction | None = None   # Hölder: a proved upper bound of alpha (spectral / holder)
+    alpha_exact: str | None = None     # Hölder: the closed form a holder certificate states (re-derived by its kind)
 
 
 def _end(rec, which: str, edge: Fraction) -> End:
@@ -116,6 +126,15 @@ def facts_of(obj: dict, path: str) -> Facts:
         nm = names.identify_scheme(given, parse.laurent(rec, "scheme"))
     else:
         nm = names.identify_family(given, rec.get("param", "t"), parse.laurent(rec["a0"], "a0"), parse.laurent(rec["a1"], "a1"))
+    if kind in ("holder", "polytope", "spectral"):
+        lo = obj["lower"] if kind == "holder" else (obj if kind == "polytope" else None)
+        hi = obj["upper"] if kind == "holder" else (obj if kind == "spectral" else None)
+        g = parse.integer((lo or hi)["gamma"], "gamma")
+        f = Facts(path, kind, nm or "", g, 0)
+        f.alpha_lo = parse.rational(lo["lower"], "lower") if lo is not None else None
+        f.alpha_hi = parse.rational(hi["upper"], "upper") if hi is not None else None
+        f.alpha_exact = obj.get("exact") if kind == "holder" and isinstance(obj.get("exact"), str) else None
+        return f
     f = Facts(path, kind, nm or "", parse.integer(obj["gamma"], "gamma"), parse.integer(obj["ell"], "ell"))
     if kind in ("norm", "smoothness"):
         if "norm" in obj:
@@ -297,6 +316,77 @@ def tie_clause(clause: str, certs: list[Facts]) -> str | None:
     return f"{clause!r}: " + "; ".join(whys)
 
 
+# ---------------------------------------------------------------- Hölder rows
+def _norm_lower_ge(f: Facts, x: Fraction) -> bool:
+    """Is ``x <= gamma + min(1, -log2(N_l)/l)``, the norm lower bound of alpha a smoothness
+    certificate implies (Rioul 1992 / Dyn-Levin 2002 §4)?  Exact integer comparisons where the
+    exponent is short; otherwise ``decimal``'s correctly rounded ``ln`` with its half-unit error
+    accounted for (no float)."""
+    from decimal import localcontext
+
+    if f.norm is None or f.ell < 1 or not f.inside:
+        return False
+    if x <= f.gamma:
+        return True
+    y = x - f.gamma
+    if y > 1:
+        return False
+    N = f.norm
+    if y.denominator <= 64:  # 2^(p l) N^q <= 1, exactly
+        p, q = y.numerator, y.denominator
+        return (N.numerator ** q) << (p * f.ell) <= N.denominator ** q
+    for prec in (40, 80, 160):  # y l ln 2 + ln N <= 0, each ln within half a unit of its last digit
+        with localcontext() as ctx:
+            ctx.prec = prec
+            lhs = Decimal(y.numerator) / Decimal(y.denominator) * f.ell * Decimal(2).ln() + (
+                Decimal(N.numerator).ln() - Decimal(N.denominator).ln())
+            eps = Decimal(10) ** (lhs.adjusted() - prec + 3) + Decimal(10) ** (-prec + 6)
+            if lhs + eps <= 0:
+                return True
+            if lhs - eps > 0:
+                return False
+    return False
+
+
+def _lower_facts(certs):
+    return [f for f in certs if f.alpha_lo is not None or (f.kind == "smoothness" and f.norm is not None)]
+
+
+def _is_below(f: Facts, x: Fraction) -> bool:
+    """``x <=`` the lower bound that certificate f proves."""
+    return (x <= f.alpha_lo) if f.alpha_lo is not None else _norm_lower_ge(f, x)
+
+
+def tie_holder_clause(clause: str, certs: list[Facts]) -> str | None:
+    """A Hölder row's ``ours``: ``exactly E`` (a holder certificate stating the closed form E, which its
+    kind re-derives; or a rational E proved from both sides) or ``[A, B]`` (``A <= alpha <= B`` proved,
+    A within one unit below a proved lower bound, B within one unit above a proved upper bound: the
+    printed decimals are the bounds truncated toward the outside)."""
+    c = clause.strip()
+    m = re.fullmatch(r"exactly\s+(?P<e>.+)", c)
+    if m:
+        e = " ".join(m.group("e").split())
+        if any(f.alpha_exact is not None and " ".join(f.alpha_exact.split()) == e for f in certs):
+            return None
+        if re.fullmatch(r"-?\d+(?:/\d+)?", e):
+            v = Fraction(e)
+            if any(_is_below(f, v) for f in _lower_facts(certs)) and any(f.alpha_hi is not None and f.alpha_hi <= v for f in certs):
+                return None
+        return f"{clause!r}: no named certificate proves alpha = {e}"
+    m = re.fullmatch(rf"\[\s*(?P<a>{NUM})\s*,\s*(?P<b>{NUM})\s*\]", c)
+    if m:
+        (a, ua), (b, ub) = number(m.group("a")), number(m.group("b"))
+        lo_ok = any(_is_below(f, a) and not _is_below(f, a + ua) if ua else _is_below(f, a) for f in _lower_facts(certs))
+        hi_ok = any(f.alpha_hi is not None and f.alpha_hi <= b and (ub == 0 or f.alpha_hi > b - ub) for f in certs)
+        if lo_ok and hi_ok:
+            return None
+        return f"{clause!r}: " + ("the lower end is not a proved lower bound truncated down" if not lo_ok
+                                  else "the upper end is not a proved upper bound truncated up")
+    if re.search(r"\d", c):
+        return f"{clause!r}: a number not tied to any certificate (Hölder rows tie 'exactly E' and '[A, B]')"
+    return None
+
+
 def tie_statement(statement: str, certs: list[Facts]) -> str | None:
     for m in re.finditer(r"\bS_(\d+)\b", statement):
         if not any(f.name == f"clly:{m.group(1)}" for f in certs):
@@ -391,8 +481,9 @@ def check_ledger(path, reproved=None) -> LedgerReport:
         if bad is None:
             bad = tie_statement(row.get("statement") or "", certs)
         if bad is None:
+            holder_row = "Hölder" in (row.get("statement") or "")
             for clause in _clauses(row.get("ours") or ""):
-                bad = tie_clause(clause, certs)
+                bad = tie_holder_clause(clause, certs) if holder_row else tie_clause(clause, certs)
                 if bad:
                     break
         if bad:
