@@ -7,7 +7,7 @@ and ``phi`` is one of them).  ``phi in C^s`` with ``s = r + beta``, ``r`` intege
 ``b_gamma = 2^gamma a / (1+z)^(gamma+1)``, ``N_l`` the class-sum norm, ``k`` the
 factor order (``(1+z)^k | a``), ``T_e(b)`` the transition matrices (:mod:`.transitions`).
 
-Lower bounds (the larger certified one is reported):
+Lower bounds (the polytope's when it closes, else the norms': :func:`holder_bounds`):
 
 * *Norms* (Rioul 1992, *Simple regularity criteria for subdivision schemes*, SIAM
   J. Math. Anal. 23:1544–1576, the sup-norm criterion; Dyn–Levin 2002, *Subdivision
@@ -252,37 +252,37 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
                   max_vertices: Optional[int] = None) -> HolderResult:
     """Certified ``lower <= alpha <= upper`` (module docstring for the theorems and conditions).
 
-    The upper bound is tried at the lower bound's gamma (where ``C^gamma`` is certified) and at
-    ``gamma - 1``, with the candidate words of the reduced system's search; the smaller certified
-    value is kept.  ``None`` fields are "unknown".
+    The lower bound is the polytope's when it closes, else the norms' (a closed polytope is within its
+    relaxation of ``k - 1 - log2 JSR``, which no norm bound exceeds since ``N_l^(1/l) >= JSR``).  The upper
+    bound is tried at the lower bound's gamma (where ``C^gamma`` is certified) with the best candidate
+    words of the reduced system's search (ties: the mirror word), and at ``gamma - 1`` only when that gives
+    nothing.  ``None`` fields are "unknown".
     """
     if not isinstance(scheme, Scheme):
         raise SchemeError("holder_bounds needs a Scheme (for a family use family.at(t))")
     scheme.check_convergence_conditions()
-    lb_norm = lower_bound(scheme, ell_max)
-    lb = lb_norm
+    lb = lb_norm = None
     pstatus, preason = "not tried", ""
     if polytope:
         kw = {} if max_vertices is None else {"max_vertices": max_vertices}
-        plb, pres = polytope_lower(scheme, **kw)
+        lb, pres = polytope_lower(scheme, **kw)
         pstatus, preason = pres.status, pres.reason
-        if plb is not None and (lb is None or plb.value >= lb.value):
-            lb = plb
+    if lb is None:  # a closed polytope needs no norm bound: N_l(b_gamma)^(1/l) >= JSR_gamma, so none is larger
+        lb = lb_norm = lower_bound(scheme, ell_max)
     if lb is None:
         return HolderResult(scheme, None, None, "no C^0 certificate: nothing is certified", None, pstatus, preason)
     words = None
     rs = reduced_system(scheme)
     if rs.dim:
-        words = [w for _r, w in search_words(rs.T, top=4, ties=True)]
+        found = search_words(rs.T, top=4, ties=True)
+        words = [w for r, w in found if r >= found[0][0] * (1 - 1e-9)]  # the best radius (and its mirror): the smallest bound
     ub, reason = None, ""
-    for g in (lb.gamma, lb.gamma - 1):
+    for g in (lb.gamma, lb.gamma - 1):  # gamma - 1 only when gamma gives nothing (a bound there is <= gamma < lower)
         if g < 0:
             continue
-        u, why = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma), words=words)
-        if u is not None and (ub is None or u.value < ub.value):
-            ub, reason = u, why
-        elif ub is None:
-            reason = why
+        ub, reason = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma), words=words)
+        if ub is not None:
+            break
     if ub is not None and lb.value > ub.value:  # pragma: no cover - would be a bug in a theorem's implementation
         raise AssertionError(f"{scheme.name}: certified lower {lb.value} > certified upper {ub.value}")
     exact = _exact_form(lb, ub) if ub is not None else None

@@ -20,22 +20,31 @@ needed to check it.
 the spectral radius of a candidate product, ``rho = |mu(T_w)|^(1/|w|)``, the bound
 meets the spectral upper bound and the exponent is exact.
 
-*The search* (floats; a speed-up, never the proof).  The invariant polytope
-algorithm of Guglielmi–Protasov: start from the leading eigenvectors of the
+*The search* (floats; a speed-up, never the proof: :mod:`.search`).  The invariant
+polytope algorithm of Guglielmi–Protasov: start from the leading eigenvectors of the
 candidate products (several candidates of the same radius: all of them, each
 normalised to ``max |v| = 1``, the balancing used here), add ``T_e v / rho``
 whenever the float gauge exceeds ``1 + 1e-9``, stop when every image is inside.
+Where ``T_1 = J T_0 J`` exactly (a symmetric mask; ``J`` reverses the coordinates)
+the vertex set is kept closed under ``J`` and only ``T_0`` images are searched and
+proved: the witness of ``(v, 1)`` is the mirror of the witness of ``(J v, 0)``, exactly
+(``T_1 v / rho = J (T_0 (J v) / rho)`` and ``||J r||_1 = ||r||_1``); the certificate
+still lists every witness, and the checker re-proves each one without the symmetry.
 Two modes:
 
 * ``exact``: ``rho`` is the candidate's rational ``mu^(1/|w|)``; the start
   vertices are exact rational eigenvectors and every added vertex is the exact
   image ``T_e v_i / rho``, so a vertex image is a witness with ``c = 1, r = 0``;
   absorbed images get rationalised float coefficients and the residual bound,
-  or, when that is too tight, exact coefficients from the float LP's basis.
+  or, when that is too tight, exact coefficients on the float LP's basis.
 * ``relaxed``: ``rho`` is a rational a relative ``2e-7`` above the float
   estimate (irrational or complex leading eigenvalue, or ``exact`` did not
-  close): vertices are rounded floats and every witness uses the residual bound.
-  This proves a bracket, not the exact value.
+  close): vertices are exact images at the search radius rounded to ``2^-60``
+  and every witness uses the residual bound.  This proves a bracket, not the exact value.
+
+An image whose exact proof fails becomes a vertex and the search goes on from there
+(the vertex basis and ``K`` are fixed after the first pass, so every witness already
+proved stays proved).
 
 Budget (deterministic): at most ``max_vertices`` vertices; a vertex of float
 sup-norm above ``1e6`` means a product grows faster than ``rho``: "candidate not
@@ -43,7 +52,6 @@ dominant".  Either ends the search with ``status = "unknown"`` and the reason.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Optional
@@ -51,18 +59,17 @@ from typing import Optional
 import flint
 import numpy as np
 
-from ..certificates import FORMAT, fmt_decimal, fmt_rational, scheme_record
+from ..certificates import FORMAT, fmt_rational, scheme_record
 from ..laurent import to_fmpq, to_fraction
 from ..schemes import Scheme, SchemeError
 from . import lp
-from .rationals import mat_rows, nullspace, round_dyadic, tight_below_log
+from .rationals import nullspace, round_dyadic, tight_below_log
+from .search import ACCEPT, GROWTH, Search  # noqa: F401  (re-exported)
 from .spectral import float_matrices, leading_eigenvalue, search_words
 from .transitions import difference_transitions, word_product
 
 MAX_VERTICES = 1500
-ACCEPT = 1e-9  # float gauge <= 1 + ACCEPT counts as inside (re-proved exactly)
 RELAX = 1e-7  # relaxed mode: search at rho_est (1 + RELAX), prove at (1 + RELAX)^2
-GROWTH = 1e6  # a vertex this large: a product grows faster than rho
 
 THEOREM_POLYTOPE = ("Guglielmi-Protasov 2013 Thm 3.3 / Jungers 2009 Prop 1.4: V spans R^d and T_e v_i/rho = sum c_j v_j + r with "
                     "sum|c_j| + ||V_B^-1||_1 ||r||_1 <= 1 for every e, i (V_B: d independent vertices) imply that the gauge of "
@@ -175,124 +182,54 @@ class PolytopeResult:
     stats: dict = field(default_factory=dict)
 
 
-# ------------------------------------------------------------------ float search
-def _search(Tf, rho: float, starts: list, max_vertices: int, forced: dict):
-    """Float GP search.  Returns (V, parents, wit, reason): V float vertices, parents[j] = (i, e) or ("start", s),
-    wit[(i, e)] = (kind, data) with kind "vertex" (data j) or "lp" (c, basis)."""
-    V, parents, wit = [], [], {}
-    for s, v in enumerate(starts):
-        if V:
-            g = lp.gauge(np.array(V).T, v)
-            if g is not None and g[0] <= 1 + ACCEPT:
-                continue
-        V.append(v)
-        parents.append(("start", s))
-    i = 0
-    Vn = []  # unit vectors of the vertices (for the column pre-selection)
-    start = None  # d independent vertices: a feasible start basis for every LP (no phase 1)
-    while i < len(V):
-        if start is None and len(V) >= len(V[0]):
-            b = _choose_basis(np.array(V).T)
-            start = b if len(b) == len(V[0]) else None
-        x = V[i]
-        while len(Vn) < len(V):
-            v = V[len(Vn)]
-            Vn.append(v / max(np.linalg.norm(v), 1e-300))
-        for e, Tm in enumerate(Tf):
-            y = Tm @ x / rho
-            if (i, e) in forced:
-                g = None
-            else:
-                g = _gauge_subset(V, Vn, y, start)
-            if g is None or g[0] > 1 + ACCEPT:
-                if float(np.abs(y).max()) > GROWTH:
-                    return V, parents, wit, "candidate not dominant"
-                V.append(y)
-                parents.append((i, e))
-                wit[(i, e)] = ("vertex", len(V) - 1)
-                if len(V) > max_vertices:
-                    return V, parents, wit, "budget"
-            else:
-                wit[(i, e)] = ("lp", g[1], g[2])
-        i += 1
-    return V, parents, wit, None
+# ------------------------------------------------------------------ exact vectors (python-flint)
+def _col(v) -> "flint.fmpq_mat":
+    return flint.fmpq_mat(len(v), 1, [to_fmpq(x) for x in v])
 
 
-def _gauge_subset(V, Vn, y, start=None):
-    """Float gauge of ``y`` over all vertices, phase 1 skipped with the ``start`` basis (a speed-up only).
-    (A pre-selection of aligned columns was tried and dropped: about half of the images are new vertices,
-    for which the full LP is needed anyway.)"""
-    return lp.gauge(np.array(V).T, y, start=start)
+def _fractions(v: "flint.fmpq_mat") -> tuple:
+    return tuple(to_fraction(x) for x in v.entries())
 
 
-def _choose_basis(Vf: np.ndarray) -> list[int]:
-    """d column indices of ``Vf`` (d x m) that are well conditioned (greedy pivoted Gram-Schmidt, floats)."""
-    d, m = Vf.shape
-    R = Vf.copy()
-    chosen = []
-    for _ in range(d):
-        norms_ = np.linalg.norm(R, axis=0)
-        norms_[chosen] = -1
-        j = int(np.argmax(norms_))
-        if norms_[j] <= 1e-12:
-            break
-        chosen.append(j)
-        q = R[:, j] / norms_[j]
-        R = R - np.outer(q, q @ R)
-    return chosen
+def _mirror_col(v: "flint.fmpq_mat") -> "flint.fmpq_mat":
+    e = v.entries()
+    return flint.fmpq_mat(len(e), 1, e[::-1])
 
 
-def _inv_norm1(VB: list[list[Fraction]]) -> Optional[Fraction]:
-    """``||VB^-1||_1`` (max column sum of |inverse|) exactly, for the d x d matrix with columns VB; None if singular."""
+def _round_col(v: "flint.fmpq_mat", bits: int) -> "flint.fmpq_mat":
+    """Every entry rounded to the nearest multiple of ``2^-bits`` (exact; any rounding is fine: residuals are checked)."""
+    s = flint.fmpz(2) ** bits
+    h = flint.fmpq(1, 2)
+    return flint.fmpq_mat(v.nrows(), 1, [flint.fmpq((x * s + h).floor(), s) for x in v.entries()])
+
+
+def is_mirror_symmetric(T) -> bool:
+    """``T_1 = J T_0 J`` exactly (``J`` the reversal of coordinates): the symmetry the search uses."""
+    if len(T) != 2:
+        return False
+    A, B = T
+    d = A.nrows()
+    return all(B[p, q] == A[d - 1 - p, d - 1 - q] for p in range(d) for q in range(d))
+
+
+def _inv_norm1(VB: list) -> Optional[Fraction]:
+    """``||VB^-1||_1`` (max column sum of |inverse|) exactly, for the d x d matrix with columns VB (fmpq columns); None if singular."""
     d = len(VB)
-    M = flint.fmpq_mat(d, d, [to_fmpq(VB[j][i]) for i in range(d) for j in range(d)])
+    M = flint.fmpq_mat(d, d, [VB[j][i, 0] for i in range(d) for j in range(d)])
     if M.rank() < d:
         return None
-    Inv = mat_rows(M.inv())
-    return max(sum(abs(Inv[i][j]) for i in range(d)) for j in range(d))
+    Inv = M.inv()
+    return max(sum((abs(Inv[i, j]) for i in range(d)), flint.fmpq(0)) for j in range(d))
 
 
-def _apply(T, v, rho) -> list[Fraction]:
-    """``T v / rho`` exactly (python-flint arithmetic, Fractions out)."""
-    n = len(v)
-    Tm = T if isinstance(T, flint.fmpq_mat) else flint.fmpq_mat(n, n, [to_fmpq(x) for row in T for x in row])
-    y = Tm * flint.fmpq_mat(n, 1, [to_fmpq(x) for x in v])
-    r = to_fmpq(rho)
-    return [to_fraction(y[i, 0] / r) for i in range(n)]
-
-
-def _check_witness(y, V, cs, K) -> bool:
-    """``sum |c_j| + K ||y - sum c_j V_j||_1 <= 1`` exactly (python-flint fmpq arithmetic)."""
-    r = [to_fmpq(x) for x in y]
+def _witness_value(y, V, cs, K) -> "flint.fmpq":
+    """``sum |c_j| + K ||y - sum c_j V_j||_1`` exactly (``cs``: pairs ``(j, fmpq)``; ``V``: fmpq columns)."""
+    r = y
     tot = flint.fmpq(0)
     for j, c in cs:
-        cq = to_fmpq(c)
-        tot += abs(cq)
-        vj = V[j]
-        for t in range(len(r)):
-            if vj[t]:
-                r[t] -= cq * to_fmpq(vj[t])
-    res = flint.fmpq(0)
-    for x in r:
-        res += abs(x)
-    return tot + to_fmpq(K) * res <= 1
-
-
-def _exact_solve(y, V, basis) -> Optional[list]:
-    """Exact ``c`` on the float LP's basis columns with ``sum_j c_j V_j = y`` (None if singular or inconsistent)."""
-    cols = sorted(set(j for j in basis if j >= 0))
-    if not cols:
-        return None
-    d = len(y)
-    A = flint.fmpq_mat(d, len(cols), [to_fmpq(V[j][i]) for i in range(d) for j in cols])
-    aug = flint.fmpq_mat(d, len(cols) + 1, [to_fmpq(V[j][i]) if jj < len(cols) else to_fmpq(y[i])
-                                            for i in range(d) for jj, j in enumerate(cols + [None])])
-    if A.rank() != aug.rank() or A.rank() < len(cols):
-        return None
-    # least-squares free: solve the normal equations exactly (consistent system, full column rank)
-    At = A.transpose()
-    sol = (At * A).solve(At * flint.fmpq_mat(d, 1, [to_fmpq(x) for x in y]))
-    return [(j, to_fraction(sol[t, 0])) for t, j in enumerate(cols) if sol[t, 0] != 0]
+        tot += abs(c)
+        r = r - V[j] * c
+    return tot + K * sum((abs(x) for x in r.entries()), flint.fmpq(0))
 
 
 def round_dyadic_abs(x: Fraction, bits: int) -> Fraction:
@@ -301,44 +238,63 @@ def round_dyadic_abs(x: Fraction, bits: int) -> Fraction:
     return Fraction((2 * y.numerator + y.denominator) // (2 * y.denominator), 1 << bits)
 
 
+def _short(x: float, scale: "flint.fmpq", bits: int = 64) -> "flint.fmpq":
+    """``x * scale`` rounded to a multiple of ``2^-bits`` (a short exact rational; the residual is checked)."""
+    s = flint.fmpz(2) ** bits
+    return flint.fmpq((to_fmpq(Fraction(x)) * scale * s + flint.fmpq(1, 2)).floor(), s)
+
+
+def _exact_solve(y, V, basis) -> Optional[list]:
+    """Exact ``c`` with ``sum_t c_t V_(basis_t) = y`` on ``d`` independent basis columns (None if singular)."""
+    d = y.nrows()
+    cols = list(dict.fromkeys(basis))
+    if len(cols) != d:
+        return None
+    A = flint.fmpq_mat(d, d, [V[j][i, 0] for i in range(d) for j in cols])
+    if A.rank() < d:
+        return None
+    sol = A.solve(y)
+    return [(j, sol[t, 0]) for t, j in enumerate(cols) if sol[t, 0] != 0]
+
+
 def _rationalise(v: np.ndarray, bits: int = 40) -> tuple:
     s = 2 ** bits
     return tuple(Fraction(int(round(float(x) * s)), s) for x in v)
 
 
+# ------------------------------------------------------------------ the search and its proof
 def find_polytope(scheme: Scheme, k: Optional[int] = None, max_vertices: int = MAX_VERTICES, max_word: int = 10,
-                  rho_hint=None, mode: Optional[str] = None) -> PolytopeResult:
+                  rho_hint=None, mode: Optional[str] = None, relax: Optional[float] = None) -> PolytopeResult:
     """Search and prove an invariant polytope of the reduced system (module docstring).
 
-    ``mode`` None tries ``exact`` when the best candidate's radius is rational, then ``relaxed``.
+    ``mode`` None tries ``exact`` when the best candidate's radius is rational, then ``relaxed``
+    (``relax``: the relative distance of the search radius above the estimate, default :data:`RELAX`).
     Deterministic (fixed order, fixed budgets).  Never raises for a search that fails: the result then has
     ``status = "unknown"`` and the reason ("budget", "candidate not dominant", "complex leading eigenvalue", ...).
     """
     rs = reduced_system(scheme, k)
     if rs.dim == 0:
         return PolytopeResult("unknown", "dimension 0: b_(k-1) is a monomial (sup-norm preserved, JSR = 1); no polytope needed")
-    Tq = [mat_rows(M) for M in rs.T]
     Tf = float_matrices(rs.T)
     cands = search_words(rs.T, max_word, top=6, ties=True)
     if not cands or cands[0][0] <= 0:
         return PolytopeResult("unknown", "nilpotent family (all products have spectral radius 0)")
     r0 = cands[0][0]
     top = [w for r, w in cands if r >= r0 * (1 - 1e-9)]
-    stats = {"dim": rs.dim, "candidates": ["".join(map(str, w)) for w in top]}
+    mirror = is_mirror_symmetric(rs.T)
+    stats = {"dim": rs.dim, "candidates": ["".join(map(str, w)) for w in top], "mirror": mirror}
     # exact candidate radius when rational (|w| = 1) -- exact mode
     exact_rho = None
     lead = leading_eigenvalue(word_product(rs.T, top[0]))
-    if len(top[0]) == 1 and lead is not None and lead.rational is not None and lead.rational > 0:
-        exact_rho = lead.rational
-    elif len(top[0]) == 1 and lead is not None and lead.rational is not None and lead.rational < 0:
-        exact_rho = -lead.rational
+    if len(top[0]) == 1 and lead is not None and lead.rational is not None and lead.rational != 0:
+        exact_rho = abs(lead.rational)
     modes = [mode] if mode else (["exact", "relaxed"] if exact_rho is not None else ["relaxed"])
     last = PolytopeResult("unknown", "no mode tried", None, r0, tuple(top), 0, stats)
     for md in modes:
         if md == "exact" and exact_rho is None:
             last = PolytopeResult("unknown", "candidate radius is not rational: exact mode not available", None, r0, tuple(top), 0, stats)
             continue
-        res = _run_mode(rs, Tq, Tf, top, md, exact_rho, r0, max_vertices, stats)
+        res = _run_mode(rs, Tf, top, md, exact_rho, r0, max_vertices, stats, mirror, RELAX if relax is None else relax)
         stats[f"{md}_reason"] = res.reason
         if res.status == "closed":
             return res
@@ -347,7 +303,7 @@ def find_polytope(scheme: Scheme, k: Optional[int] = None, max_vertices: int = M
 
 
 def _starts(rs, top, md, exact_rho):
-    """Start vectors: (float, exact-or-None) leading (real) eigenvectors of the candidates, max |v| = 1."""
+    """Start vectors: (float, exact fmpq column) leading (real) eigenvectors of the candidates, max |v| = 1."""
     out = []
     for w in top:
         P = word_product(rs.T, w)
@@ -361,7 +317,7 @@ def _starts(rs, top, md, exact_rho):
                     v = [x / mx for x in v]
                     if next(x for x in v if x != 0) < 0:
                         v = [-x for x in v]
-                    out.append((np.array([float(x) for x in v]), tuple(v)))
+                    out.append((np.array([float(x) for x in v]), _col(v)))
         else:
             Pf = np.array([[float(to_fraction(P[i, j])) for j in range(P.ncols())] for i in range(P.nrows())])
             ev, vec = np.linalg.eig(Pf)
@@ -374,91 +330,130 @@ def _starts(rs, top, md, exact_rho):
                 j = int(np.argmax(np.abs(v) > 1e-12))
                 if v[j] < 0:
                     v = -v
-                out.append((v, None))
+                q = _rationalise(v, 60)
+                out.append((np.array([float(x) for x in q]), _col(q)))
     return out
 
 
-def _run_mode(rs, Tq, Tf, top, md, exact_rho, r0, max_vertices, stats) -> PolytopeResult:
+class _Exact:
+    """The exact side of one mode: exact vertices (fmpq columns) parallel to the float search, and the witnesses."""
+
+    def __init__(self, rs, md, rho, rho_s):
+        self.T = rs.T
+        self.md = md
+        self.rho_inv = 1 / to_fmpq(rho)
+        self.rho_s_inv = 1 / to_fmpq(Fraction(rho_s))
+        self.V: list = []
+
+    def extend(self, search, starts) -> None:
+        """Exact vertices for the float vertices not yet seen (parents come first: breadth-first order)."""
+        for j in range(len(self.V), search.m):
+            par = search.parents[j]
+            if par[0] == "start":
+                v = starts[par[1]][1]
+            elif par[0] == "mirror":
+                v = _mirror_col(self.V[par[1]])
+            elif self.md == "exact":
+                i, e = par
+                v = self.T[e] * self.V[i] * self.rho_inv
+            else:  # the image at the search radius, rounded to 2^-60: short rationals, residual ~1e-18
+                i, e = par
+                v = _round_col(self.T[e] * self.V[i] * self.rho_s_inv, 60)
+            self.V.append(v)
+
+    def image(self, i: int, e: int):
+        return self.T[e] * self.V[i] * self.rho_inv
+
+
+def _run_mode(rs, Tf, top, md, exact_rho, r0, max_vertices, stats, mirror, relax) -> PolytopeResult:
     d = rs.dim
     if md == "exact":
         rho_s = float(exact_rho)
         rho = exact_rho
     else:
-        rho_s = r0 * (1 + RELAX)
-        rho = round_dyadic(Fraction(rho_s * (1 + RELAX)), up=True, bits=40)
+        rho_s = r0 * (1 + relax)
+        rho = round_dyadic(Fraction(rho_s * (1 + relax)), up=True, bits=40)
     starts = _starts(rs, top, md, exact_rho)
-    forced: dict = {}
-    for _round in range(8):  # exact re-proof may force vertices; re-run the float search with them
-        V, parents, wit, reason = _search(Tf, rho_s, [s[0] for s in starts], max_vertices, forced)
-        stats[f"{md}_vertices"] = len(V)
+    S = Search(Tf, rho_s, max_vertices, mirror)
+    for s, (vf, _vx) in enumerate(starts):
+        S.add_start(vf, s)
+    X = _Exact(rs, md, rho, rho_s)
+    scale = flint.fmpq(1) if md == "exact" else to_fmpq(Fraction(rho_s) / rho)  # images at the proved rho vs the search rho
+    letters = S.letters
+    proved: dict = {}
+    K = None
+    basis: list = []
+    for _round in range(12):  # an exact proof that fails makes that image a vertex; the search goes on from there
+        reason = S.run()
+        stats[f"{md}_vertices"] = S.m
+        stats[f"{md}_search"] = dict(S.stats)
         if reason is not None:
-            return PolytopeResult("unknown", reason, None, r0, tuple(top), len(V), stats)
-        Vf = np.array(V).T
-        if np.linalg.matrix_rank(Vf) < d:
-            return PolytopeResult("unknown", "the vertices do not span R^d (a common invariant subspace: not reduced)", None, r0, tuple(top), len(V), stats)
-        # exact vertices: the exact image of the parent (exact mode), or that image at the search radius
-        # rounded to 2^-60 (relaxed mode: short rationals, residual ~1e-18)
-        Vq: list = []
-        start_exact = {s: ex for s, (_f, ex) in enumerate(starts)}
-        rho_sq = Fraction(rho_s)
-        for j, par in enumerate(parents):
-            if par[0] == "start":
-                Vq.append(start_exact[par[1]] if md == "exact" else _rationalise(V[j], 60))
-            elif md == "exact":
-                i, e = par
-                Vq.append(tuple(_apply(Tq[e], Vq[i], rho)))
-            else:
-                i, e = par
-                Vq.append(tuple(round_dyadic_abs(x, 60) for x in _apply(Tq[e], Vq[i], rho_sq)))
-        basis = _choose_basis(Vf)
-        K = _inv_norm1([Vq[j] for j in basis]) if len(basis) == d else None
+            return PolytopeResult("unknown", reason, None, r0, tuple(top), S.m, stats)
+        X.extend(S, starts)
         if K is None:
-            return PolytopeResult("unknown", "no invertible vertex basis", None, r0, tuple(top), len(V), stats)
-        scale = Fraction(1) if md == "exact" else Fraction(rho_s) / rho  # images at the proved rho vs the search rho
-        witnesses, bad = [], []
-        for i in range(len(Vq)):
-            for e in range(len(Tq)):
-                y = _apply(Tq[e], Vq[i], rho)
-                kind, *data = wit[(i, e)]
-                if kind == "vertex":
-                    cs = [(data[0], scale)]
-                else:
-                    c, lpb = data
-                    cs = [(j, Fraction(float(c[j])) * scale) for j in range(len(c)) if c[j] != 0]
-                if _check_witness(y, Vq, cs, K):
-                    witnesses.append((i, e, tuple(cs)))
+            if np.linalg.matrix_rank(S.V) < d:
+                return PolytopeResult("unknown", "the vertices do not span R^d (a common invariant subspace: not reduced)",
+                                      None, r0, tuple(top), S.m, stats)
+            basis = lp.independent_rows(S.V)
+            K = _inv_norm1([X.V[j] for j in basis]) if len(basis) == d else None
+            if K is None:
+                return PolytopeResult("unknown", "no invertible vertex basis", None, r0, tuple(top), S.m, stats)
+        bad = []
+        for i in range(S.m):
+            for e in letters:
+                if (i, e) in proved:
                     continue
-                if kind == "lp":
-                    ex = _exact_solve(y, Vq, lpb)
-                    if ex is not None:
-                        if _check_witness(y, Vq, ex, Fraction(0)):  # exact coefficients, r = 0
-                            witnesses.append((i, e, tuple(ex)))
-                            continue
-                        short = [(j, round_dyadic_abs(x, 60)) for j, x in ex]  # shorter rationals, residual bound
-                        if _check_witness(y, Vq, short, K):
-                            witnesses.append((i, e, tuple(short)))
-                            continue
+                w = S.wit[(i, e)]
+                y = X.image(i, e)
+                if w[0] == "vertex":
+                    cs = [(w[1], scale)]
+                else:
+                    cs = [(j, _short(float(c), scale)) for j, c in zip(w[1], w[2]) if c != 0]
+                if _witness_value(y, X.V, cs, K) <= 1:
+                    proved[(i, e)] = cs
+                    continue
+                if w[0] == "comb":
+                    ex = _exact_solve(y, X.V, w[1])
+                    if ex is not None and sum((abs(c) for _j, c in ex), flint.fmpq(0)) <= 1:
+                        short = [(j, _short(float(c), flint.fmpq(1))) for j, c in ex]
+                        proved[(i, e)] = short if _witness_value(y, X.V, short, K) <= 1 else ex
+                        continue
                 bad.append((i, e))
+        stats[f"{md}_forced"] = stats.get(f"{md}_forced", 0) + len(bad)
         if not bad:
-            cert = PolytopeCertificate(rs.scheme, rs.k, rho, md, tuple(tuple(v) for v in Vq), tuple(basis), tuple(witnesses), tuple(top))
+            witnesses = []
+            for i in range(S.m):
+                for e in range(len(rs.T)):
+                    if (i, e) in proved:
+                        cs = proved[(i, e)]
+                    else:  # mirror mode, e = 1: T_1 v_i = J T_0 (J v_i)
+                        cs = [(S.mirror_of[j], c) for j, c in proved[(S.mirror_of[i], 0)]]
+                    witnesses.append((i, e, tuple((j, to_fraction(c)) for j, c in cs)))
+            cert = PolytopeCertificate(rs.scheme, rs.k, rho, md, tuple(_fractions(v) for v in X.V), tuple(basis),
+                                       tuple(witnesses), tuple(top))
             stats[f"{md}_witnesses"] = len(witnesses)
-            return PolytopeResult("closed", "ok", cert, r0, tuple(top), len(V), stats)
-        for b in bad:  # make those images vertices and search again (deterministic)
-            forced[b] = True
-    return PolytopeResult("unknown", "budget (exact re-proof rounds)", None, r0, tuple(top), len(V), stats)
+            return PolytopeResult("closed", "ok", cert, r0, tuple(top), S.m, stats)
+        for i, e in bad:
+            S.force(i, e)
+            if S.reason is not None:
+                return PolytopeResult("unknown", S.reason, None, r0, tuple(top), S.m, stats)
+    return PolytopeResult("unknown", "budget (exact re-proof rounds)", None, r0, tuple(top), S.m, stats)
 
 
 def verify(cert: PolytopeCertificate) -> bool:
     """Re-prove a certificate in the fast path (same arithmetic as the checker, from the mask)."""
     rs = reduced_system(cert.scheme, cert.k)
-    Tq = [mat_rows(M) for M in rs.T]
-    V = [list(v) for v in cert.vertices]
-    K = _inv_norm1([V[j] for j in cert.basis])
-    if K is None or len(cert.basis) != rs.dim:
+    V = [_col(v) for v in cert.vertices]
+    if len(cert.basis) != rs.dim:
         return False
+    K = _inv_norm1([V[j] for j in cert.basis])
+    if K is None:
+        return False
+    rinv = 1 / to_fmpq(cert.rho)
     seen = set()
     for i, e, cs in cert.witnesses:
         seen.add((i, e))
-        if not _check_witness(_apply(Tq[e], V[i], cert.rho), V, cs, K):
+        y = rs.T[e] * V[i] * rinv
+        if _witness_value(y, V, [(j, to_fmpq(c)) for j, c in cs], K) > 1:
             return False
-    return seen == {(i, e) for i in range(len(V)) for e in range(len(Tq))}
+    return seen == {(i, e) for i in range(len(V)) for e in range(len(rs.T))}

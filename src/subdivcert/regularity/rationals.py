@@ -177,29 +177,37 @@ def _tight(check, est: float, qmax: int, below: bool) -> Fraction:
     raise ArithmeticError("no certified rational found near the estimate")  # pragma: no cover
 
 
-def tight_below_log(N: Fraction, m: int, qmax: int = 10 ** 5) -> Fraction:
-    """A rational ``p/q <= -log2(N)/m`` (checked: ``2^(p m) N^q <= 1``) within about ``1e-9`` of it.  N > 0."""
+def log_sign(N: Fraction, p: int, q: int, m: int) -> int:
+    """The sign of ``p m + q log2(N)`` (``N > 0``), i.e. of ``log2(2^(p m) N^q)``: proved.
+
+    First a rigorous arb ball (python-flint, 256 bits): its sign when the ball excludes 0 (a proof, and
+    a speed-up: ``N^q`` for ``q ~ 10^5`` has millions of digits); otherwise the exact integer comparison
+    ``2^(p m) u^q`` against ``v^q`` (``N = u/v``)."""
     N = Fraction(N)
     u, v = N.numerator, N.denominator
+    old = flint.ctx.prec
+    flint.ctx.prec = 256
+    try:
+        x = flint.arb(p * m) + flint.arb(q) * (flint.arb(u).log() - flint.arb(v).log()) / flint.arb(2).log()
+        if x > 0:
+            return 1
+        if x < 0:
+            return -1
+    finally:
+        flint.ctx.prec = old
+    e = p * m
+    uq, vq = u ** q, v ** q
+    lhs, rhs = (uq << e, vq) if e >= 0 else (uq, vq << (-e))
+    return (lhs > rhs) - (lhs < rhs)
 
-    def ok(r: Fraction) -> bool:
-        p, q = r.numerator, r.denominator
-        e = p * m
-        uq, vq = u ** q, v ** q
-        return (uq << e) <= vq if e >= 0 else uq <= (vq << (-e))
 
-    return _tight(ok, -math.log2(N) / m, qmax, True)
+def tight_below_log(N: Fraction, m: int, qmax: int = 10 ** 5) -> Fraction:
+    """A rational ``p/q <= -log2(N)/m`` (proved: ``2^(p m) N^q <= 1``, :func:`log_sign`) within about ``1e-9`` of it.  N > 0."""
+    N = Fraction(N)
+    return _tight(lambda r: log_sign(N, r.numerator, r.denominator, m) <= 0, -math.log2(N) / m, qmax, True)
 
 
 def tight_above_log(lam: Fraction, m: int, qmax: int = 10 ** 5) -> Fraction:
-    """A rational ``p/q >= -log2(lam)/m`` (checked: ``2^(p m) lam^q >= 1``) within about ``1e-9`` of it.  lam > 0."""
+    """A rational ``p/q >= -log2(lam)/m`` (proved: ``2^(p m) lam^q >= 1``, :func:`log_sign`) within about ``1e-9`` of it.  lam > 0."""
     lam = Fraction(lam)
-    u, v = lam.numerator, lam.denominator
-
-    def ok(r: Fraction) -> bool:
-        p, q = r.numerator, r.denominator
-        e = p * m
-        uq, vq = u ** q, v ** q
-        return (uq << e) >= vq if e >= 0 else uq >= (vq << (-e))
-
-    return _tight(ok, -math.log2(lam) / m, qmax, False)
+    return _tight(lambda r: log_sign(lam, r.numerator, r.denominator, m) >= 0, -math.log2(lam) / m, qmax, False)

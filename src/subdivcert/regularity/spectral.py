@@ -378,7 +378,12 @@ def upper_bound(scheme: Scheme, gamma: int, max_word: int = 6, L: int = 2, certi
         return None, "injectivity of u -> g_u^(gamma) not proved (levels 1..5): unknown"
     cands = [w for w in words] if words is not None else [w for r, w in search_words(tr.B, max_word) if r > 0.5 + 1e-12]
     best = None
+    seen = set()
     for w in cands:
+        key = tuple(word_product(tr.B, w).charpoly().coeffs())
+        if key in seen:  # same spectrum (e.g. the mirror word of a symmetric mask): same bound
+            continue
+        seen.add(key)
         ub = certify_word(tr, w, M)
         if ub is not None and (best is None or ub.value < best.value):
             best = ub
