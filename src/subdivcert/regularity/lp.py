@@ -1,4 +1,4 @@
-"""A small revised simplex for the gauge of an absolutely convex hull (search guidance only).
+"""A small batched revised simplex for the gauge of an absolutely convex hull (search guidance only).
 
 ``gauge(V, y) = min { sum_k |c_k| : V c = y }``: the norm of ``y`` for the polytope
 ``absconv(columns of V)``.  As an LP over the signed columns ``+-v_k`` with cost 1: a basis is
@@ -10,11 +10,19 @@ reduced costs ``1 -+ pi.v_k`` (they do not depend on ``y``).  At the optimum
 Floats: the result only steers the polytope search; every inclusion that is claimed is
 re-proved in exact rationals (:mod:`.polytope`).
 
-*Why revised.*  Every basis of ``d`` independent columns is primal feasible after choosing
-the signs from ``B^-1 y`` (so there is no phase 1), a warm start is just a list of column
-indices, and a pivot costs one product ``V^T pi`` (``m d`` flops) plus a rank-one update
-of the ``d x d`` inverse.  Dantzig's rule, then Bland's rule after ``d`` degenerate pivots in
-a row (no cycling); the inverse is refactorised every :data:`REFACTOR` pivots and at the end.
+*Why revised, and why batched.*  Every basis of ``d`` independent columns is primal feasible
+after choosing the signs from ``B^-1 y`` (so there is no phase 1), a warm start is just a list
+of column indices, and a pivot costs one product ``V^T pi`` plus a rank-one update of the
+``d x d`` inverse.  With ``d <= 20`` the cost of a pivot is the interpreter, not the
+arithmetic, so :func:`solve_batch` runs many LPs (one per image ``y``) in lock step: one
+matrix product prices all of them.  Dantzig's rule, with Bland's rule for an LP after ``d``
+degenerate pivots in a row (no cycling); the inverses are refactorised every
+:data:`REFACTOR` pivots and at the end.
+
+*Early exit* (``threshold``): the question the search asks is only whether
+``gauge(y) <= threshold``.  The primal value ``sum x`` of the current basis is an upper bound
+of the gauge, and ``pi.y / max_k |pi.v_k|`` a lower bound (``pi / max_k |pi.v_k|`` is dual
+feasible): an LP stops as soon as one of them decides (weak duality; estimates in floats).
 """
 from __future__ import annotations
 
@@ -29,110 +37,152 @@ REFACTOR = 40
 
 @dataclass
 class LPResult:
-    """ESTIMATE: ``value = sum |c|`` at the computed optimum, ``c`` on the ``basis`` columns
-    (``y = sum c_t V[:, basis[t]]``), ``pi`` the dual vector (``max_k |pi.v_k| <= 1 + TOL``),
-    ``Binv`` the inverse of the unsigned basis matrix."""
+    """ESTIMATE: ``value`` (``sum |c|`` on the final basis, or the dual bound when ``decided == "out"``), ``c``
+    on the ``basis`` rows (``y = sum_t c_t V[basis_t]``), ``pi`` a dual vector (``max_k |pi.v_k| <= 1 + TOL``
+    after normalisation), ``Binv`` the inverse of the unsigned basis matrix."""
 
     value: float
-    c: np.ndarray  # coefficients on basis columns (signed)
-    basis: list  # column indices
+    c: np.ndarray
+    basis: list
     pi: np.ndarray
     Binv: np.ndarray
     pivots: int
-    decided: Optional[str] = None  # early exit: "in" (value = a primal bound <= threshold) / "out" (a dual bound > threshold)
+    decided: Optional[str] = None  # early exit: "in" (a primal bound <= threshold) / "out" (a dual bound > threshold)
 
 
-def solve_gauge(Vt: np.ndarray, y: np.ndarray, basis: list, max_iter: int = 2000, threshold: Optional[float] = None) -> Optional[LPResult]:
-    """ESTIMATE of ``gauge(y)`` over the rows of ``Vt`` (``m x d``: the vertices as rows), started from
-    ``basis`` (``d`` indices of linearly independent rows).  None when the start basis is singular or the
-    iteration fails (numerically); the caller then treats ``y`` as outside (a new vertex), which is always safe.
-
-    ``threshold``: stop as soon as the question ``gauge(y) <= threshold`` is decided: the primal value
-    ``sum x`` of the current basis is an upper bound of the gauge, and ``pi.y / max_k |pi.v_k|`` a lower
-    bound (``pi / max |pi.v_k|`` is dual feasible) -- weak duality, estimates in floats."""
-    d = Vt.shape[1]
-    basis = list(basis)
-    if len(basis) != d:
-        return None
-    B = Vt[basis].T
-    try:
-        Binv = np.linalg.inv(B)
-    except np.linalg.LinAlgError:
-        return None
-    c = Binv @ y
+def solve_batch(Vt: np.ndarray, Y: np.ndarray, bases: list, threshold: Optional[float] = None,
+                max_iter: int = 2000) -> list:
+    """ESTIMATES of ``gauge(y)`` for every row ``y`` of ``Y`` over the rows of ``Vt`` (``m x d``: vertices as rows),
+    LP ``b`` started from ``bases[b]`` (``d`` indices of linearly independent rows).  Returns one
+    :class:`LPResult` or None per LP (None: a singular start basis or a numerical failure; the caller then
+    treats ``y`` as outside, a new vertex, which is always safe)."""
+    n, d = Y.shape
+    out: list = [None] * n
+    if n == 0:
+        return out
+    basis = np.array([list(b) for b in bases], dtype=np.int64)
+    if basis.shape != (n, d):
+        return out
+    B = np.transpose(Vt[basis], (0, 2, 1))  # (n, d, d): columns are the basis vertices
+    ok = np.abs(np.linalg.det(B)) > 0
+    Binv = np.zeros_like(B)
+    if ok.any():
+        Binv[ok] = np.linalg.inv(B[ok])
+    c = np.einsum("bij,bj->bi", Binv, Y)
     sg = np.where(c >= 0, 1.0, -1.0)
-    # signed basis: columns sg_t v_t; its inverse is diag(sg) Binv; x = |c|
-    Sinv = Binv * sg[:, None]
+    Sinv = Binv * sg[:, :, None]  # inverse of the signed basis diag(sg)
     x = np.abs(c)
-    degenerate = 0
-    pivots = 0
-    since = 0
+    thr_in = -np.inf if threshold is None else float(threshold)  # no early exit without a threshold
     thr = np.inf if threshold is None else float(threshold)
-    ratios = np.empty(d)
+    active = ok.copy()
+    degenerate = np.zeros(n, dtype=np.int64)
+    pivots = np.zeros(n, dtype=np.int64)
+    decided: list = [None] * n
+    since = 0
     for _ in range(max_iter):
-        if x.sum() <= thr:
-            return _result(Vt, y, basis, pivots, "in")
-        pi = Sinv.sum(axis=0)  # 1^T S^-1
-        s = Vt @ pi
-        a = np.abs(s)
-        j = int(a.argmax())
-        amax = a[j]
-        if amax > 0 and pi @ y > thr * amax:
-            return _result(Vt, y, basis, pivots, "out", pi / amax)
-        if amax <= 1 + TOL:
+        idx = np.flatnonzero(active)
+        if not len(idx):
             break
-        if degenerate > d:  # Bland: the first improving column
-            j = int(np.flatnonzero(a > 1 + TOL)[0])
-        col = Vt[j] if s[j] > 0 else -Vt[j]
-        u = Sinv @ col
+        xs = x[idx].sum(axis=1)
+        done_in = xs <= thr_in
+        for b in idx[done_in]:
+            decided[b] = "in"
+            active[b] = False
+        idx = idx[~done_in]
+        if not len(idx):
+            break
+        pi = Sinv[idx].sum(axis=1)  # (k, d)
+        S = pi @ Vt.T  # (k, m): all reduced costs at once
+        A = np.abs(S)
+        j = A.argmax(axis=1)
+        amax = A[np.arange(len(idx)), j]
+        lb_num = np.einsum("bi,bi->b", pi, Y[idx])
+        done_out = (amax > 0) & (lb_num > thr * amax)
+        opt = (amax <= 1 + TOL) & ~done_out
+        for t in np.flatnonzero(done_out):
+            b = idx[t]
+            decided[b] = ("out", pi[t] / amax[t])
+            active[b] = False
+        for t in np.flatnonzero(opt):
+            b = idx[t]
+            decided[b] = "opt"
+            active[b] = False
+        go = ~(done_out | opt)
+        idx, j, S, amax = idx[go], j[go], S[go], amax[go]
+        if not len(idx):
+            break
+        bland = degenerate[idx] > d
+        for t in np.flatnonzero(bland):  # Bland: the first improving column
+            j[t] = int(np.flatnonzero(np.abs(S[t]) > 1 + TOL)[0])
+        sgn = np.where(S[np.arange(len(idx)), j] > 0, 1.0, -1.0)
+        col = Vt[j] * sgn[:, None]  # (k, d)
+        u = np.einsum("bij,bj->bi", Sinv[idx], col)
         pos = u > TOL
-        if not pos.any():
-            return None  # unbounded: impossible for a gauge (numerical trouble)
-        ratios.fill(np.inf)
-        np.divide(x, u, out=ratios, where=pos)
-        r = int(ratios.argmin())
-        theta = ratios[r]
-        if not theta < np.inf:
-            return None
-        if theta < 0:
-            theta = 0.0
-        if degenerate > d:  # Bland: the smallest basis index among the ties
-            ties = np.flatnonzero(ratios <= theta * (1 + 1e-12) + 1e-300)
-            r = int(min(ties, key=lambda t: basis[t]))
-        degenerate = degenerate + 1 if theta < TOL else 0
-        x -= theta * u
-        np.maximum(x, 0.0, out=x)
-        x[r] = theta
-        row = Sinv[r] / u[r]
-        Sinv -= np.outer(u, row)
-        Sinv[r] = row
-        basis[r] = j
-        sg[r] = 1.0 if s[j] > 0 else -1.0
-        pivots += 1
+        bad = ~pos.any(axis=1)
+        for t in np.flatnonzero(bad):  # unbounded: impossible for a gauge (numerical trouble)
+            active[idx[t]] = False
+        keep = ~bad
+        idx, j, u, pos, sgn, bland = idx[keep], j[keep], u[keep], pos[keep], sgn[keep], bland[keep]
+        if not len(idx):
+            continue
+        xk = x[idx]
+        ratios = np.full(u.shape, np.inf)
+        np.divide(xk, u, out=ratios, where=pos)
+        r = ratios.argmin(axis=1)
+        k = np.arange(len(idx))
+        theta = np.maximum(ratios[k, r], 0.0)
+        for t in np.flatnonzero(bland):  # Bland: the smallest basis index among the ties
+            ties = np.flatnonzero(ratios[t] <= theta[t] * (1 + 1e-12) + 1e-300)
+            b = idx[t]
+            r[t] = int(min(ties, key=lambda q: basis[b, q]))
+        degenerate[idx] = np.where(theta < TOL, degenerate[idx] + 1, 0)
+        xk = np.maximum(xk - theta[:, None] * u, 0.0)
+        xk[k, r] = theta
+        x[idx] = xk
+        Sk = Sinv[idx]
+        row = Sk[k, r, :] / u[k, r][:, None]  # (k, d)
+        Sk -= u[:, :, None] * row[:, None, :]
+        Sk[k, r, :] = row
+        Sinv[idx] = Sk
+        basis[idx, r] = j
+        sg[idx, r] = sgn
+        pivots[idx] += 1
         since += 1
         if since >= REFACTOR:
             since = 0
-            try:
-                Sinv = np.linalg.inv(Vt[basis].T * sg)
-            except np.linalg.LinAlgError:
-                return None
-            x = np.maximum(Sinv @ y, 0.0)
-    else:
-        return None
-    return _result(Vt, y, basis, pivots, None)
+            a_idx = np.flatnonzero(active)
+            Bs = np.transpose(Vt[basis[a_idx]], (0, 2, 1)) * sg[a_idx][:, None, :]
+            good = np.abs(np.linalg.det(Bs)) > 0
+            for t in np.flatnonzero(~good):
+                active[a_idx[t]] = False
+            g_idx = a_idx[good]
+            if len(g_idx):
+                Sinv[g_idx] = np.linalg.inv(Bs[good])
+                x[g_idx] = np.maximum(np.einsum("bij,bj->bi", Sinv[g_idx], Y[g_idx]), 0.0)
+    for b in range(n):
+        if decided[b] is None:
+            continue  # failed or out of iterations: None
+        out[b] = _result(Vt, Y[b], list(int(q) for q in basis[b]), int(pivots[b]), decided[b])
+    return out
 
 
-def _result(Vt, y, basis, pivots, decided, pi=None) -> Optional[LPResult]:
+def _result(Vt, y, basis, pivots, how) -> Optional[LPResult]:
     """The result on ``basis``, refactorised (``c = B^-1 y`` afresh, for accuracy)."""
     try:
         Binv = np.linalg.inv(Vt[basis].T)
     except np.linalg.LinAlgError:
         return None
     c = Binv @ y
-    if pi is None:
-        pi = np.ones(len(basis)) @ (Binv * np.where(c >= 0, 1.0, -1.0)[:, None])
-    value = float(pi @ y) if decided == "out" else float(np.abs(c).sum())
-    return LPResult(value, c, list(basis), pi, Binv, pivots, decided)
+    if isinstance(how, tuple):  # ("out", normalised dual vector)
+        pi = how[1]
+        return LPResult(float(pi @ y), c, basis, pi, Binv, pivots, "out")
+    pi = np.ones(len(basis)) @ (Binv * np.where(c >= 0, 1.0, -1.0)[:, None])
+    return LPResult(float(np.abs(c).sum()), c, basis, pi, Binv, pivots, "in" if how == "in" else None)
+
+
+def solve_gauge(Vt: np.ndarray, y: np.ndarray, basis: list, max_iter: int = 2000, threshold: Optional[float] = None) -> Optional[LPResult]:
+    """One LP of :func:`solve_batch`."""
+    return solve_batch(Vt, y[None, :], [basis], threshold, max_iter)[0]
 
 
 def gauge(V: np.ndarray, y: np.ndarray, start: Optional[list] = None) -> Optional[tuple[float, np.ndarray, list]]:

@@ -68,7 +68,7 @@ from .search import ACCEPT, GROWTH, Search  # noqa: F401  (re-exported)
 from .spectral import float_matrices, leading_eigenvalue, search_words
 from .transitions import difference_transitions, word_product
 
-MAX_VERTICES = 1500
+MAX_VERTICES = 4000
 RELAX = 1e-7  # relaxed mode: search at rho_est (1 + RELAX), prove at (1 + RELAX)^2
 
 THEOREM_POLYTOPE = ("Guglielmi-Protasov 2013 Thm 3.3 / Jungers 2009 Prop 1.4: V spans R^d and T_e v_i/rho = sum c_j v_j + r with "
@@ -222,14 +222,41 @@ def _inv_norm1(VB: list) -> Optional[Fraction]:
     return max(sum((abs(Inv[i, j]) for i in range(d)), flint.fmpq(0)) for j in range(d))
 
 
-def _witness_value(y, V, cs, K) -> "flint.fmpq":
-    """``sum |c_j| + K ||y - sum c_j V_j||_1`` exactly (``cs``: pairs ``(j, fmpq)``; ``V``: fmpq columns)."""
+def _witness_value(y, V, cs, K) -> tuple:
+    """``(sum |c_j| + K ||r||_1, r)`` exactly, ``r = y - sum c_j V_j`` (``cs``: pairs ``(j, fmpq)``; ``V``: fmpq columns)."""
     r = y
     tot = flint.fmpq(0)
     for j, c in cs:
         tot += abs(c)
         r = r - V[j] * c
-    return tot + K * sum((abs(x) for x in r.entries()), flint.fmpq(0))
+    return tot + K * sum((abs(x) for x in r.entries()), flint.fmpq(0)), r
+
+
+def _prove_witness(y, V, Vf, w, scale, K) -> Optional[list]:
+    """Exact coefficients ``[(j, c_j)]`` proving ``y in absconv(V)`` from the float witness ``w`` (:mod:`.search`), or None.
+
+    The float coefficients (times ``scale``, rounded to ``2^-64``) are tried with the residual bound; then up
+    to two steps of iterative refinement (the exact residual, solved in floats on the witness's basis: a
+    speed-up, re-checked exactly); then the exact solution on that basis (``r = 0``)."""
+    if w[0] == "vertex":
+        cs = [(w[1], _short(1.0, scale))]
+        return cs if _witness_value(y, V, cs, K)[0] <= 1 else None
+    basis = list(w[1])
+    c = np.array([float(x) for x in w[2]]) * float(scale)
+    for _step in range(3):
+        cq = [_short(float(x), flint.fmpq(1)) for x in c]
+        cs = [(j, x) for j, x in zip(basis, cq) if x != 0]
+        val, r = _witness_value(y, V, cs, K)
+        if val <= 1:
+            return cs
+        try:
+            c = np.array([float(x) for x in cq]) + np.linalg.solve(Vf[basis].T, np.array([float(x) for x in r.entries()]))
+        except np.linalg.LinAlgError:
+            break
+    ex = _exact_solve(y, V, basis)
+    if ex is not None and sum((abs(cq) for _j, cq in ex), flint.fmpq(0)) <= 1:
+        return ex
+    return None
 
 
 def round_dyadic_abs(x: Fraction, bits: int) -> Fraction:
@@ -239,9 +266,10 @@ def round_dyadic_abs(x: Fraction, bits: int) -> Fraction:
 
 
 def _short(x: float, scale: "flint.fmpq", bits: int = 64) -> "flint.fmpq":
-    """``x * scale`` rounded to a multiple of ``2^-bits`` (a short exact rational; the residual is checked)."""
-    s = flint.fmpz(2) ** bits
-    return flint.fmpq((to_fmpq(Fraction(x)) * scale * s + flint.fmpq(1, 2)).floor(), s)
+    """About ``x * scale``, a multiple of ``2^-bits`` rounded towards 0 (a short exact rational; any value is
+    fine: the residual is checked exactly)."""
+    s = 1 << bits
+    return flint.fmpq(int(float(x) * float(scale) * s), s)
 
 
 def _exact_solve(y, V, basis) -> Optional[list]:
@@ -394,30 +422,20 @@ def _run_mode(rs, Tf, top, md, exact_rho, r0, max_vertices, stats, mirror, relax
             if np.linalg.matrix_rank(S.V) < d:
                 return PolytopeResult("unknown", "the vertices do not span R^d (a common invariant subspace: not reduced)",
                                       None, r0, tuple(top), S.m, stats)
-            basis = lp.independent_rows(S.V)
+            basis = lp.independent_rows(S.original())
             K = _inv_norm1([X.V[j] for j in basis]) if len(basis) == d else None
             if K is None:
                 return PolytopeResult("unknown", "no invertible vertex basis", None, r0, tuple(top), S.m, stats)
         bad = []
+        Vf = S.original()
         for i in range(S.m):
             for e in letters:
                 if (i, e) in proved:
                     continue
-                w = S.wit[(i, e)]
-                y = X.image(i, e)
-                if w[0] == "vertex":
-                    cs = [(w[1], scale)]
-                else:
-                    cs = [(j, _short(float(c), scale)) for j, c in zip(w[1], w[2]) if c != 0]
-                if _witness_value(y, X.V, cs, K) <= 1:
+                cs = _prove_witness(X.image(i, e), X.V, Vf, S.wit[(i, e)], scale, K)
+                if cs is not None:
                     proved[(i, e)] = cs
                     continue
-                if w[0] == "comb":
-                    ex = _exact_solve(y, X.V, w[1])
-                    if ex is not None and sum((abs(c) for _j, c in ex), flint.fmpq(0)) <= 1:
-                        short = [(j, _short(float(c), flint.fmpq(1))) for j, c in ex]
-                        proved[(i, e)] = short if _witness_value(y, X.V, short, K) <= 1 else ex
-                        continue
                 bad.append((i, e))
         stats[f"{md}_forced"] = stats.get(f"{md}_forced", 0) + len(bad)
         if not bad:
@@ -454,6 +472,6 @@ def verify(cert: PolytopeCertificate) -> bool:
     for i, e, cs in cert.witnesses:
         seen.add((i, e))
         y = rs.T[e] * V[i] * rinv
-        if _witness_value(y, V, [(j, to_fmpq(c)) for j, c in cs], K) > 1:
+        if _witness_value(y, V, [(j, to_fmpq(c)) for j, c in cs], K)[0] > 1:
             return False
     return seen == {(i, e) for i in range(len(V)) for e in range(len(rs.T))}
