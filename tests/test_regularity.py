@@ -14,7 +14,7 @@ from hypothesis import given, settings, strategies as st
 from subdivcert.cli import main
 from subdivcert.families import bspline, deslauriers_dubuc, dfh_2n_point, dfh_four_point
 from subdivcert.laurent import to_fmpq
-from subdivcert.regularity import polytope, rationals, spectral, transitions
+from subdivcert.regularity import polytope, rationals, search, spectral, transitions
 from subdivcert.regularity.holder import holder_bounds
 
 
@@ -103,8 +103,9 @@ def test_not_dominant_candidate():
     Tf = spectral.float_matrices(rs.T)
     ev, vec = np.linalg.eig(Tf[0])
     v = vec[:, int(np.argmax(abs(ev)))].real
-    _V, _p, _w, reason = polytope._search(Tf, 2.0, [v / abs(v).max()], 400, {})
-    assert reason in ("candidate not dominant", "budget")
+    S = search.Search(Tf, 2.0, 400)
+    S.add_start(v / abs(v).max(), 0)
+    assert S.run() in ("candidate not dominant", "budget")
 
 
 def _run(capsys, argv):

@@ -38,6 +38,7 @@ ACCEPT = 1e-9  # float gauge <= 1 + ACCEPT counts as inside (re-proved exactly)
 GROWTH = 1e6  # a vertex this large: a product grows faster than rho
 TOP_BASES = 4  # stored bases tried on an image before an LP
 BATCH = 32  # vertices whose images are decided together (more: fewer interpreter rounds, more redundant vertices)
+WHITEN_GROWTH = 2  # re-whiten the working coordinates when the vertex count has grown by this factor
 
 
 class Search:
@@ -219,7 +220,7 @@ class Search:
         while self.next < self.m and self.reason is None:
             if self.m >= self._next_whiten:
                 self._whiten()
-                self._next_whiten = 4 * self.m
+                self._next_whiten = WHITEN_GROWTH * self.m
             hi = min(self.m, self.next + BATCH)
             pairs = [(i, e) for i in range(self.next, hi) for e in self.letters if (i, e) not in self.wit]
             if pairs:

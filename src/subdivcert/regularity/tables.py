@@ -3,8 +3,9 @@ schemes and the D4 stand-in, each exact or a bracket with both ends certified (`
 
 Writes ``regularity_dd.csv`` / ``.tex`` (DD N = 2..10, B-splines degree 1..8, the D4 stand-in),
 ``regularity_dfh.csv`` / ``.tex`` (DFH §5 R_H, n = 1..10, against the printed table) and, for every
-scheme, the certificates ``certificates/regularity/<name>_{polytope,spectral,holder}.json`` that
-``subdivcert check`` re-proves.  Ledger rows (paper ``REGULARITY``) compare with the values the
+scheme, the certificates that ``subdivcert check`` re-proves: ``certificates/regularity/<name>_holder.json``
+where both sides are certified (it holds the polytope and spectral bodies), else ``<name>_polytope.json`` /
+``<name>_spectral.json`` for the side that is.  Ledger rows (paper ``REGULARITY``) compare with the values the
 literature prints, each with its source; a proved value that differs is a finding, never a reason to tune.
 """
 from __future__ import annotations
@@ -70,6 +71,8 @@ def produce(ctx) -> list[Claim]:
     rows_dd, rows_dfh = [], []
     for fam, n, s, res, certs in results:
         for kind, rec in certs.items():
+            if kind != "holder" and "holder" in certs:
+                continue  # the holder certificate holds both bodies (and the checker re-proves both): no copies
             ctx.write_json(f"{CERT_DIR}/{_stem(s.name)}_{kind}.json", rec)
         row = _row(fam, n, s, res)
         (rows_dfh if fam == "dfh2n" else rows_dd).append(row)
