@@ -56,11 +56,19 @@ def difference_transitions(b: Laurent, L: int = 1) -> tuple:
 
     ``d = 0`` (a monomial ``b``) gives ``0 x 0`` matrices.  Precondition: ``b != 0``, ``L >= 1``.
     """
-    if L < 1:
-        raise SchemeError("L must be >= 1")
     if b.is_zero():
         raise SchemeError("the difference symbol is zero")
-    lo, hi = b.support
+    return transitions_on(b, *b.support, L)
+
+
+def transitions_on(b: Laurent, lo: int, hi: int, L: int = 1) -> tuple:
+    """``T_0, ..., T_L`` of ``b`` on the window of a support bound ``[lo, hi]`` containing the support of ``b``
+    (zero coefficients allowed: the index algebra of the module docstring only needs ``b_n = 0`` outside
+    ``[lo, hi]``).  A family ``b0 + t b1`` uses one window for every ``t``, so ``T_e(t) = T_e(b0) + t T_e(b1)``."""
+    if L < 1:
+        raise SchemeError("L must be >= 1")
+    if not b.is_zero() and not (lo <= b.support[0] and b.support[1] <= hi):
+        raise SchemeError(f"support bound [{lo}, {hi}] does not contain the support {b.support}")
     s = 1 - hi
     d = L - 1 + hi - lo
     return tuple(flint.fmpq_mat(d, d, [to_fmpq(b.coeff(s + e + p - 2 * (s + q))) for p in range(d) for q in range(d)])
