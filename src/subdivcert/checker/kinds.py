@@ -544,6 +544,7 @@ def check_empty(obj, out):
 from .polytope import check_polytope  # noqa: E402  (regularity kinds, one module each)
 from .spectral import check_spectral  # noqa: E402
 from .holderexact import check_holder  # noqa: E402
+from .twosided import check_two_sided  # noqa: E402
 
 KINDS = {"norm": check_norm, "smoothness": check_smoothness, "point": check_point, "range": check_range, "empty": check_empty,
-         "polytope": check_polytope, "spectral": check_spectral, "holder": check_holder}
+         "polytope": check_polytope, "spectral": check_spectral, "holder": check_holder, "two_sided": check_two_sided}
