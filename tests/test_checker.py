@@ -26,7 +26,7 @@ import pytest
 import sympy
 
 from subdivcert import families, norms
-from subdivcert.certificates import FORMAT, family_record, json_text, scheme_record
+from subdivcert.certificates import FORMAT, family_record, json_text, scheme_record, write_manifest
 from subdivcert.checker import CertificateFormatError, check_certificate, check_file, main, sample
 from subdivcert.smoothness import certify
 
@@ -154,11 +154,17 @@ def test_reject_changed_ell_and_gamma():
 
 def test_offset_change_of_a_scheme_keeps_the_claim_true():
     """N_l is invariant under b -> z^k b, so a shifted mask is a shifted scheme with the same
-    norm: the checker accepts it (the claim stays true).  In a family, shifting one part
-    changes the family and is rejected (see test_range_reject_family_offset)."""
+    norm: the checker accepts it (the claim stays true) when it is not called by a registry
+    name; under the name ``dfh`` it is rejected, since the name binds the mask with its offset
+    (issue 14 finding 1).  In a family, shifting one part changes the family and is rejected
+    (see test_range_reject_family_offset)."""
     rec = _dfh_record()
     rec["scheme"]["offset"] += 1
-    assert check_certificate(rec).ok
+    res = check_certificate(rec)
+    assert not res.ok and "does not match the mask" in res.reasons[0]
+    rec["scheme"]["name"] = "user"
+    res = check_certificate(rec)
+    assert res.ok and res.claim.startswith("the mask [-5/128, -7/128, 35/128") and "dfh" not in res.claim
 
 
 def test_reject_edited_mask_file(tmp_path):
@@ -173,6 +179,7 @@ def test_reject_edited_mask_file(tmp_path):
 def test_reject_sum_rule():
     """a(1) != 2 (e.g. the mask halved): the norm is smaller but the theorem does not apply."""
     rec = _dfh_record()
+    rec["scheme"]["name"] = "user"  # the halved mask is not dfh (the name binds the mask)
     rec["scheme"]["mask"] = [str(F(c) / 2) for c in rec["scheme"]["mask"]]
     b = families.dfh_four_point().difference(2) * F(1, 2)
     rec["norm"] = str(norms.norm_exact(b, 2))
@@ -237,12 +244,13 @@ def test_main_prints_claims_and_hypotheses(tmp_path, capsys):
     d.mkdir(parents=True)
     (d / "dfh.json").write_text(json_text(_dfh_record()))
     (d / "chaikin.json").write_text(json_text(certify(families.chaikin(), 1).record()))
-    (tmp_path / "gen" / "MANIFEST.json").write_text(json.dumps({"format": "subdivcert-manifest/1", "files": {}}))
-    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: skipped under --all
+    (tmp_path / "gen" / "table.json").write_text(json.dumps({"rows": []}))  # not a certificate: listed as such
+    write_manifest(tmp_path / "gen", non_certificates=["table.json"])
     assert main(["--all", str(tmp_path / "gen")]) == 0
     out = capsys.readouterr().out
-    assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: Dyn 1992" in out
-    assert "2 re-proved, 0 not re-proved, 0 unreadable" in out
+    assert "dfh is C^2: N_2(b_2) = 117/128 < 1" in out and "relies on: [1] [2]" in out
+    assert out.count("Dyn 1992 Thm 3.4") == 1  # the shared hypotheses once per run (issue 12 item 5)
+    assert "2 re-proved, 0 not re-proved, 0 unreadable, 0 tree problem(s)" in out
     bad = _dfh_record()
     bad["norm"] = "1/2"
     (d / "zz_bad.json").write_text(json_text(bad))
@@ -260,18 +268,22 @@ def test_module_entry_point(tmp_path):
     assert r.returncode == 2 and "Traceback" not in r.stderr
 
 
-def test_sample_is_deterministic_and_keeps_small_clly_and_dfh(tmp_path):
+def test_sample_is_exactly_n_deterministic_and_spread(tmp_path):
+    """``--sample N`` checks exactly N files (issue 11): deterministic, spread over folders and kinds."""
     paths = []
-    for i, name in enumerate(["clly:1", "clly:3", "clly:4", "clly:5", "clly:12", "clly:20", "dfh", "dfh-tension",
-                              "dd:4", "dd:6", "bspline:2", "bspline:3"]):
-        p = tmp_path / f"{i:02d}.json"
-        p.write_text(json.dumps({"format": FORMAT, "family": {"name": name}}))
-        paths.append(p)
-    a = sample(paths, 7)
-    assert a == sample(list(reversed(paths)), 7)
-    names = {json.loads(p.read_text())["family"]["name"] for p in a}
-    assert {"clly:1", "clly:3", "clly:4", "dfh", "dfh-tension"} <= names  # always included
-    assert len(a) == 7  # 5 always-included + 2 evenly spaced of the other 7
+    kinds = {"a": ["range"] * 9 + ["empty"] * 3, "b": ["smoothness"] * 5, "c": ["norm", "range"]}
+    for folder, ks in kinds.items():
+        (tmp_path / folder).mkdir()
+        for i, kind in enumerate(ks):
+            p = tmp_path / folder / f"{i:02d}.json"
+            p.write_text(json.dumps({"format": FORMAT, "kind": kind, "family": {"name": f"x{i}"}}))
+            paths.append(p)
+    for n in (1, 3, 5, 7, 19, 40):
+        a = sample(paths, n)
+        assert len(a) == min(n, len(paths)) and len(set(a)) == len(a)
+        assert a == sample(list(reversed(paths)), n)
+    groups = {(p.parent.name, json.loads(p.read_text())["kind"]) for p in sample(paths, 5)}
+    assert len(groups) == 5  # one of each (folder, kind) before any second one
 
 
 # ------------------------------------------------------------------ a hand-built range certificate
@@ -590,22 +602,20 @@ def test_taylor_bounds_are_monotone_under_inclusion(a, w, p, q):
 GENERATED = Path(__file__).resolve().parents[1] / "generated" / "certificates"
 
 
-def _always_included():
-    """Committed certificates that ``--sample`` always includes (clly:L with L <= 4, DFH)."""
-    from subdivcert.checker.cli import _name_of, must_include
-
-    paths = sorted(GENERATED.rglob("*.json")) if GENERATED.is_dir() else []
-    return [p for p in paths if must_include(_name_of(p))]
-
-
-BIG = 200_000  # bytes: larger certificates (long outside lists) take tens of seconds
+def _committed_small():
+    """Committed certificates re-proved in every run: core, dfh2005, and clly2006 S_1..S_4."""
+    if not GENERATED.is_dir():
+        return []
+    out = sorted((GENERATED / "core").glob("*.json")) + sorted((GENERATED / "dfh2005").glob("*.json"))
+    out += [p for p in sorted((GENERATED / "clly2006").glob("S*_C*.json")) if p.name.split("_")[0] in ("S1", "S2", "S3", "S4")]
+    return out
 
 
-@pytest.mark.parametrize("big", [False, pytest.param(True, marks=pytest.mark.slow)], ids=["under-200kB", "large"])
-def test_generated_always_included_certificates_reprove(big):
-    """Every committed clly:L (L <= 4) / DFH certificate is re-proved: those under 200 kB in
-    every run, the large ones (long outside lists) in the slow tier."""
-    paths = [p for p in _always_included() if (p.stat().st_size >= BIG) == big]
+@pytest.mark.parametrize("folder", ["core", "dfh2005", "clly2006"])
+def test_committed_certificates_reprove(folder):
+    """Every committed certificate under generated/certificates/core and dfh2005, and the clly2006
+    S_1..S_4 rows, is re-proved by the checker (old-style certificates stay valid under contract v1.1)."""
+    paths = [p for p in _committed_small() if p.parent.name == folder]
     if not paths:
         pytest.skip("no such committed certificates yet")
     for p in paths:

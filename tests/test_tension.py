@@ -154,7 +154,7 @@ def test_clly4_c2_degenerate_at_zero():
     degenerate end makes the certified range open at exactly 0."""
     r = tension.certify_range(clly(4), 2, 13)
     (c,) = r.components
-    assert c.lower.type == "degenerate" and c.lower.t_out == 0
+    assert c.lower.type == "degenerate" and c.lower.t_out == 0 and c.lower.decimal() == "open at 0"
     assert norms.norm_exact(clly(4).at(0).difference(2), 13) == 1
 
 

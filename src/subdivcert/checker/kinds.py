@@ -11,9 +11,9 @@ from __future__ import annotations
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 
-from . import parse, symbol, tpoly
-from .cover import CoverVerifier
-from .expansion import DifferenceFamily, class_rows
+from . import names, parse, rootfree, symbol, tpoly
+from .cover import CoverVerifier, dec
+from .expansion import DifferenceFamily
 from .result import CertificateFormatError, CheckResult, Reject
 
 MAX_ELL = 24
@@ -27,6 +27,8 @@ H_TAYLOR = ("triangle inequality for polynomials in t (exact): with t = c + r x,
 H_MONO = ("monotonicity of the Taylor bound under inclusion of intervals (proved in subdivcert.checker.cover; "
           "used only to skip recomputing classes already bounded on an enclosing interval)")
 H_CONT = "N_l(b_gamma(t)) is continuous in t (each coefficient of b_gamma(t)^[l] is a polynomial in t)"
+H_ROOTS = ("Descartes' rule of signs after a Moebius map, with Sturm's theorem where it is inconclusive "
+           "(subdivcert.checker.rootfree): a polynomial with no real root on a closed interval keeps its sign there")
 H_STURM = ("Sturm's theorem (Sturm 1829; Basu-Pollack-Roy Thm 2.50): sign variations of the Sturm sequence "
            "of a square-free polynomial count its distinct real roots in (a, b]")
 
@@ -36,8 +38,8 @@ def _fmt(x: Fraction) -> str:
 
 
 def _dec(x: Fraction, digits: int = 12) -> str:
-    """A short decimal *for display only* (never used in a proof)."""
-    return f"{float(x):.{digits}g}"
+    """A short decimal *for display only* (never used in a proof; exact, so no float overflow)."""
+    return dec(x, digits)
 
 
 # --------------------------------------------------------------- reading
@@ -49,19 +51,37 @@ def _gamma_ell(obj) -> tuple[int, int]:
     return g, ell
 
 
-def _scheme(obj):
+def _scheme(obj, out: CheckResult):
+    """``(display name, mask)``: a registry name is re-derived and must match the mask exactly
+    (:mod:`.names`); any other name is not used, the claim shows the mask itself."""
     rec = parse.field(obj, "scheme")
-    return parse.name(rec, "scheme"), parse.laurent(rec, "scheme")
+    given, a = parse.name(rec, "scheme"), parse.laurent(rec, "scheme")
+    nm = names.identify_scheme(given, a)
+    if nm is None:
+        nm = names.mask_text(a)
+        out.checked.append(f"the name {given!r} is not a registry name: the claim names the mask")
+    else:
+        out.checked.append(f"the name {nm} re-derived from its construction: equal to the mask exactly")
+    out.name = nm
+    return nm, a
 
 
-def _family(obj):
+def _family(obj, out: CheckResult):
+    """``(display name, param, a0, a1)``, the name checked as in :func:`_scheme`."""
     rec = parse.field(obj, "family")
-    nm = parse.name(rec, "family")
+    given = parse.name(rec, "family")
     prm = rec.get("param", "t") if isinstance(rec, dict) else "t"
-    if not isinstance(prm, str):
-        raise CertificateFormatError("family.param: expected a string")
+    if not isinstance(prm, str) or not prm.isidentifier() or len(prm) > 20:
+        raise CertificateFormatError("family.param: expected a short identifier")
     a0 = parse.laurent(parse.field(rec, "a0", "family"), "family.a0")
     a1 = parse.laurent(parse.field(rec, "a1", "family"), "family.a1")
+    nm = names.identify_family(given, prm, a0, a1)
+    if nm is None:
+        nm = names.family_text(prm, a0, a1)
+        out.checked.append(f"the name {given!r} is not a registry family name: the claim names the masks")
+    else:
+        out.checked.append(f"the name {nm} re-derived from its construction: a0 and a1 equal exactly")
+    out.name = nm
     return nm, prm, a0, a1
 
 
@@ -94,9 +114,8 @@ def _sum_rule_family(a0, a1, out: CheckResult) -> None:
 
 # ------------------------------------------------------------ norm-like
 def _norm_of_scheme(obj, out: CheckResult, smooth: bool) -> None:
-    nm, a = _scheme(obj)
+    nm, a = _scheme(obj, out)
     gamma, ell = _gamma_ell(obj)
-    out.name = nm
     norm = parse.rational(obj["norm"], "norm") if "norm" in obj or not smooth else None
     bound = parse.rational(obj["bound"], "bound") if smooth and "bound" in obj else None
     if smooth and norm is None and bound is None:
@@ -108,6 +127,9 @@ def _norm_of_scheme(obj, out: CheckResult, smooth: bool) -> None:
         if a1 != 2:
             raise Reject(f"a(1) = {a1}, not 2: the scheme does not satisfy the sum rule the theorem needs")
         out.checked.append("a(1) = 2")
+    if smooth and norm is None:  # "bound" only: N_l <= bound < 1, class by class (no exact N needed)
+        _bound_only(nm, b, gamma, ell, bound, out)
+        return
     N = DifferenceFamily(b, (0, []), ell).norm_at(Fraction(0))
     if norm is not None and N != norm:
         raise Reject(f"N_{ell}(b_{gamma}) = {N} exactly, not {norm}")
@@ -126,6 +148,20 @@ def _norm_of_scheme(obj, out: CheckResult, smooth: bool) -> None:
         raise Reject(f"N_{ell}(b_{gamma}) = {N} is not < 1: C^{gamma} not certified")
     out.hypotheses[:] = [H_NORM, H_DYN]
     out.claim = f"{nm} is C^{gamma}: N_{ell}(b_{gamma}) = {N} < 1"
+
+
+def _bound_only(nm, b, gamma, ell, bound, out) -> None:
+    """``N_l(b_gamma) <= bound < 1``: every class sum is ``<= bound``, each proved exactly or by a
+    rigorous fixed-point upper bound (:meth:`CoverVerifier.class_sum_above`)."""
+    if not bound < 1:
+        raise Reject(f"bound {bound} is not < 1")
+    bad = CoverVerifier(DifferenceFamily(b, (0, []), ell)).class_sum_above(Fraction(0), bound)
+    if bad is not None:
+        raise Reject(f"N_{ell}(b_{gamma}) exceeds the claimed bound {bound}: class {bad[0]} sums to {_dec(bad[1])}")
+    out.checked.append(f"N_{ell}(b_{gamma}) <= bound = {bound} < 1 (every class sum, exactly or by a rigorous "
+                       f"fixed-point bound)")
+    out.hypotheses[:] = [H_NORM, H_DYN]
+    out.claim = f"{nm} is C^{gamma}: N_{ell}(b_{gamma}) <= {bound} < 1"
 
 
 def check_norm(obj, out):
@@ -157,8 +193,7 @@ def _unique_divisibility_point(R0, R1):
 
 
 def check_point(obj, out):
-    nm, prm, a0, a1 = _family(obj)
-    out.name = nm
+    nm, prm, a0, a1 = _family(obj, out)
     gamma, ell = _gamma_ell(obj)
     t = parse.rational(parse.field(obj, "t"), "t")
     norm = parse.rational(parse.field(obj, "norm"), "norm")
@@ -199,35 +234,50 @@ def check_point(obj, out):
 
 
 # ------------------------------------------------------------- intervals
-def _triples(x, what):
+def _triples(x, what, hint_key=None, M=None):
+    """Entries ``[lo, hi, v]`` or (contract v1.1) ``[lo, hi, v, hints]``: ``(entries, hints)``.
+
+    Hints are untrusted (speed only) but must be well formed: an object whose ``hint_key``
+    ("hot": a list of classes, "class": one class) holds class indices ``0 <= j < 2^l``."""
     if not isinstance(x, list):
         raise CertificateFormatError(f"{what}: expected a list")
-    out = []
+    out, hints = [], []
     for i, e in enumerate(x):
+        h = None
+        if isinstance(e, list) and len(e) == 4:
+            e, hd = e[:3], e[3]
+            if not isinstance(hd, dict):
+                raise CertificateFormatError(f"{what}[{i}][3]: hints must be an object")
+            if hint_key in hd:
+                v = hd[hint_key]
+                if hint_key == "hot":
+                    if not isinstance(v, list):
+                        raise CertificateFormatError(f"{what}[{i}][3].hot: expected a list of classes")
+                    h = [parse.integer(j, f"{what}[{i}][3].hot[]", 0, M - 1) for j in v]
+                else:
+                    h = parse.integer(v, f"{what}[{i}][3].class", 0, M - 1)
         lo, hi, v = parse.rlist(e, f"{what}[{i}]", 3)
         if not lo < hi:
             raise Reject(f"{what}[{i}]: empty interval [{lo}, {hi}]")
         out.append((lo, hi, v))
-    return out
+        hints.append(h)
+    return out, hints
 
 
-def _cover_bound(fam: DifferenceFamily, lo, hi) -> Fraction:
-    """The contract's Taylor bound of ``N_l`` on ``[lo, hi]``."""
-    return max(fam.expand((lo + hi) / 2, (hi - lo) / 2).upper_class_sums())
-
-
-def _check_outside(ver: CoverVerifier, outside, window, out, prm):
+def _check_outside(ver: CoverVerifier, outside, window, out, prm, hints=None):
     for i, (lo, hi, lb) in enumerate(outside):
         if not lb >= 1:
             raise Reject(f"outside[{i}]: lower bound {lb} is not >= 1")
         if window is not None and not (window[0] <= lo and hi <= window[1]):
             raise Reject(f"outside[{i}] = [{lo}, {hi}] is not inside the window")
-    i = ver.verify_outside_all(outside)
+    i = ver.verify_outside_all(outside, hints)
     if i is not None:
         lo, hi, lb = outside[i]
-        raise Reject(f"outside[{i}] = [{lo}, {hi}]: no class has Taylor lower bound >= the claimed {lb}")
+        raise Reject(f"outside[{i}] = [{lo}, {hi}]: no class passes the Taylor lower bound test or the "
+                     f"sign-vector test with the claimed {lb}")
     if outside:
-        out.checked.append(f"{len(outside)} outside intervals: N_l >= lbound >= 1 on each (Taylor lower bound)")
+        out.checked.append(f"{len(outside)} outside intervals: N_l >= lbound >= 1 on each (Taylor lower bound "
+                           f"or sign-vector test of one class)")
 
 
 def _window(obj):
@@ -252,7 +302,7 @@ def _decimal_cell(text, what):
 
 
 def _count_half_open(p, a, b, include_a, include_b):
-    n = tpoly.count_roots(p, a, b) if a <= b else 0
+    n = rootfree.count_roots(p, a, b) if a <= b else 0
     if a <= b and not include_a and tpoly.evaluate(p, a) == 0:
         n -= 1
     if a < b and not include_b and tpoly.evaluate(p, b) == 0:
@@ -289,7 +339,7 @@ def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, whi
         sg = signs.get(str(j))
         if not isinstance(sg, list) or any(isinstance(s, bool) or s not in (-1, 0, 1) for s in sg):
             raise CertificateFormatError(f"exact.signs[{j}]: expected a list of -1/0/1")
-        rows, scale = class_rows(fam, j, c, r)  # the class-j coefficients on the bracket, t = c + r x
+        rows, scale = ver.cp.rows_at(j, c, r)  # the class-j coefficients on the bracket, t = c + r x
         target = [x * scale for x in P]
         r0 = (j - fam.lowest) % M
         idx = list(range(r0, fam.nz, M))  # ascending exponent
@@ -319,7 +369,7 @@ def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, whi
     out.checked.append(f"{which} end: every other class < 1 on the bracket (Taylor bound)")
     if not tpoly.evaluate(poly, t_in) < 0:
         raise Reject(f"{which} end: exact.poly is not < 0 at t_in")
-    nroots = tpoly.count_roots(poly, a, b)
+    nroots = rootfree.count_roots(poly, a, b)
     if nroots != 1:
         raise Reject(f"{which} end: exact.poly has {nroots} roots in the bracket (Sturm), need exactly 1")
     iso = parse.rlist(parse.field(ex, "isolating", "exact"), "exact.isolating", 2)
@@ -342,7 +392,7 @@ def _check_exact(fam: DifferenceFamily, ver: CoverVerifier, ex, t_in, t_out, whi
         raise Reject(f"{which} end: defining_poly is constant")
     if tpoly.divmod_poly(poly, dp)[1]:
         raise Reject(f"{which} end: defining_poly does not divide exact.poly")
-    if tpoly.count_roots(dp, iso[0], iso[1]) != 1:
+    if rootfree.count_roots(dp, iso[0], iso[1]) != 1:
         raise Reject(f"{which} end: defining_poly does not have exactly one root in the isolating interval (Sturm)")
     out.checked.append(f"{which} end: defining_poly | exact.poly; Sturm: one root of exact.poly in the bracket, "
                        f"one root of defining_poly in the isolating interval")
@@ -421,19 +471,16 @@ def _check_degenerate(fam, ver, t0, r, sigma, which, out, ell):
     """``N(t0) == 1`` and ``N < 1`` on the punctured one-sided neighbourhood (contract, 'degenerate').
 
     Per class j the contract forms ``Q_j`` from the expansion at t0 (x = s/r, the side is
-    ``sigma x in [0, 1]``).  A class whose envelope bound (``>=`` its plain Taylor bound
-    ``sum_n sum_k |D_{n,k}|``, which is ``>= q_0 + sum max(q'_k, 0)``) is < 1 passes the
-    contract's first alternative; the others are formed exactly, one class at a time.
+    ``sigma x in [0, 1]``).  A class whose two-sided Taylor bound ``sum_n sum_k |D_{n,k}|`` on
+    ``[t0 - r, t0 + r]`` (which is ``>= q_0 + sum max(q'_k, 0)``) is proved < 1 by a fixed-point
+    store passes the contract's first alternative; the others are formed exactly, one class at a time.
     """
     N0 = fam.norm_at(t0)
     if N0 != 1:
         raise Reject(f"{which}: N_{ell}(t0) = {N0}, not exactly 1")
-    U = fam.envelope_upper(t0, r)
     L1 = fam.ell + 1
-    for j in range(fam.M):
-        if U[j] < 1:
-            continue
-        rows, S = class_rows(fam, j, t0, r)
+    for j in ver.degenerate_open(t0, r):
+        rows, S = ver.cp.rows_at(j, t0, r)
         Q = [0] * L1
         for row in rows.values():
             if abs(row[0]) > sum(map(abs, row[1:])):
@@ -453,9 +500,28 @@ def _check_degenerate(fam, ver, t0, r, sigma, which, out, ell):
                        f"punctured neighbourhood of radius {r}")
 
 
+def _component_hull(comp, cover):
+    """The interval a component's checks look at: its cover, the brackets' outer points and the
+    degenerate ends' two-sided neighbourhoods (read leniently: only used to size a store)."""
+    lo, hi = cover[0][0], cover[-1][1]
+    for which in ("lower", "upper"):
+        end = comp.get(which)
+        if not isinstance(end, dict):
+            continue
+        try:
+            if end.get("type") == "degenerate":
+                t0, r = parse.rational(end["t0"], "t0"), parse.rational(end["r"], "r")
+                pts = [t0 - abs(r), t0 + abs(r)]
+            else:
+                pts = [parse.rational(end["t_out"], "t_out")]
+        except (KeyError, TypeError, CertificateFormatError):
+            continue
+        lo, hi = min([lo] + pts), max([hi] + pts)
+    return lo, hi
+
+
 def check_range(obj, out):
-    nm, prm, a0, a1 = _family(obj)
-    out.name = nm
+    nm, prm, a0, a1 = _family(obj, out)
     gamma, ell = _gamma_ell(obj)
     window = _window(obj)
     b0, b1 = _family_difference(a0, a1, gamma)
@@ -472,7 +538,7 @@ def check_range(obj, out):
     for ci, comp in enumerate(comps):
         if not isinstance(comp, dict):
             raise CertificateFormatError(f"components[{ci}]: expected an object")
-        cover = _triples(parse.field(comp, "cover", f"components[{ci}]"), f"components[{ci}].cover")
+        cover, chints = _triples(parse.field(comp, "cover", f"components[{ci}]"), f"components[{ci}].cover", "hot", fam.M)
         if not cover:
             raise Reject(f"components[{ci}]: empty cover")
         for k, (lo, hi, bd) in enumerate(cover):
@@ -482,34 +548,44 @@ def check_range(obj, out):
                 raise Reject(f"components[{ci}].cover[{k}]: bound {bd} is not < 1")
             if not (window[0] <= lo and hi <= window[1]):
                 raise Reject(f"components[{ci}].cover[{k}] = [{lo}, {hi}] is not inside the window")
-        ver.verify_cover(cover, f"components[{ci}].cover")
+        ver.store_for(*_component_hull(comp, cover))  # one fixed-point store for the component and its ends (speed)
+        ver.verify_cover(cover, f"components[{ci}].cover", chints)
         ncov += len(cover)
         out.checked.append(f"component {ci + 1}: {len(cover)} consecutive cover intervals on [{_dec(cover[0][0], 15)}, "
-                           f"{_dec(cover[-1][1], 15)}], each with Taylor bound <= bound < 1")
+                           f"{_dec(cover[-1][1], 15)}], each class with Taylor bound <= bound < 1 or the signed test")
         lo_out, lo_desc = _check_end(fam, ver, parse.field(comp, "lower", f"components[{ci}]"), "lower", cover[0][0], window, out, prm, ell)
         hi_out, hi_desc = _check_end(fam, ver, parse.field(comp, "upper", f"components[{ci}]"), "upper", cover[-1][1], window, out, prm, ell)
         if prev_outer is not None and not prev_outer <= lo_out:
             raise Reject(f"components[{ci}] is not after components[{ci - 1}] (unsorted or overlapping)")
         prev_outer = hi_out
-        descs.append(f"from {lo_desc} to {hi_desc}")
-    outside = _triples(obj.get("outside", []), "outside")
-    _check_outside(ver, outside, window, out, prm)
+        descs.append((lo_desc, hi_desc))
+    outside, ohints = _triples(obj.get("outside", []), "outside", "class", fam.M)
+    _check_outside(ver, outside, window, out, prm, ohints)
     has_exact = any(isinstance(c, dict) and any(isinstance(c.get(w), dict) and "exact" in c[w] for w in ("lower", "upper"))
                     for c in comps)
-    out.hypotheses[:] = [H_NORM, H_DYN, H_TAYLOR, H_MONO, H_CONT] + ([H_STURM] if has_exact else [])
+    out.hypotheses[:] = ([H_NORM, H_DYN, H_TAYLOR, H_MONO, H_CONT] + ([H_STURM] if has_exact else [])
+                         + ([H_ROOTS] if ver.stats["roots"] or has_exact else []))
     if not comps:
         out.claim = f"{nm}, C^{gamma} at l = {ell}: a range certificate with no component (nothing claimed inside)"
         return
     und = obj.get("undecided") or []
+    n_cut = sum(d.endswith("(window)") for c in descs for d in c)
+    n_end = 2 * len(descs)
+    if n_cut == 0:
+        ends = f"the ends are maximal (just outside, N_{ell} >= 1)"
+    elif n_cut == n_end:
+        ends = "every end is a cut by the window (not claimed maximal: the set may continue beyond the window)"
+    else:
+        ends = (f"the {n_end - n_cut} end(s) not marked (window) are maximal (just outside, N_{ell} >= 1); "
+                f"the {n_cut} marked (window) are cuts by the window, not claimed maximal")
     out.claim = (f"{nm}: N_{ell}(b_{gamma}({prm})) < 1, hence C^{gamma}, for {prm} in each of {len(comps)} component(s) "
-                 f"inside the window [{window[0]}, {window[1]}]: " + "; ".join(descs)
-                 + f" ({ncov} cover intervals); the ends are maximal (just outside, N_{ell} >= 1)"
+                 f"inside the window [{window[0]}, {window[1]}]: " + "; ".join(f"from {a} to {b}" for a, b in descs)
+                 + f" ({ncov} cover intervals); {ends}"
                  + (f"; {len(und) if isinstance(und, list) else '?'} undecided pieces are not claimed" if und else ""))
 
 
 def check_empty(obj, out):
-    nm, prm, a0, a1 = _family(obj)
-    out.name = nm
+    nm, prm, a0, a1 = _family(obj, out)
     gamma, ell = _gamma_ell(obj)
     reason = obj.get("reason", "norm")
     if reason == "divisibility":
@@ -526,8 +602,9 @@ def check_empty(obj, out):
         raise CertificateFormatError(f"reason: unknown {reason!r}")
     window = _window(obj)
     b0, b1 = _family_difference(a0, a1, gamma)
-    ver = CoverVerifier(DifferenceFamily(b0, b1, ell))
-    outside = _triples(parse.field(obj, "outside"), "outside")
+    fam = DifferenceFamily(b0, b1, ell)
+    ver = CoverVerifier(fam)
+    outside, ohints = _triples(parse.field(obj, "outside"), "outside", "class", fam.M)
     pos = window[0]
     for lo, hi, _ in sorted(outside):
         if lo > pos:
@@ -536,8 +613,8 @@ def check_empty(obj, out):
     if pos < window[1]:
         raise Reject(f"the outside intervals do not cover the window (first gap at {prm} = {pos})")
     out.checked.append(f"the outside intervals cover the window [{window[0]}, {window[1]}]")
-    _check_outside(ver, outside, window, out, prm)
-    out.hypotheses[:] = [H_NORM, H_TAYLOR]
+    _check_outside(ver, outside, window, out, prm, ohints)
+    out.hypotheses[:] = [H_NORM, H_TAYLOR] + ([H_ROOTS] if ver.stats["roots"] else [])
     out.claim = f"{nm}: N_{ell}(b_{gamma}({prm})) >= 1 for every {prm} in [{window[0]}, {window[1]}]"
 
 

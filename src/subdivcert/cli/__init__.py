@@ -21,8 +21,10 @@ Exit codes (documented in README.md):
 Nothing here computes mathematics of its own: every number comes from the
 core modules (``norms``, ``smoothness``, ``reproduction``, ``tension``,
 ``holder``); the CLI parses, validates, dispatches and formats.  The
-``--json`` outputs are stable (their schemas are in README.md and pinned by
-``tests/test_json_schemas.py``); each carries a ``"schema"`` tag.
+``--json`` outputs are stable (their schemas are in docs/json.md and pinned by
+``tests/test_json_schemas.py``); each carries a ``"schema"`` tag.  The commands
+print the results of the Python API (:mod:`subdivcert.api`), imported when a
+command runs so that ``--help`` and ``--version`` start fast.
 """
 from __future__ import annotations
 
@@ -32,17 +34,11 @@ import signal
 import sys
 
 from . import cmd_analyze, cmd_check, cmd_diff, cmd_holder, cmd_list, cmd_norm, cmd_range, cmd_reproduce
-from .cmd_analyze import SCHEMA_ANALYZE
-from .cmd_holder import SCHEMA_HOLDER
-from .cmd_list import SCHEMA_LIST
-from .cmd_norm import SCHEMA_NORM
-from .cmd_range import SCHEMA_RANGE
 from .common import (EXIT_FAIL, EXIT_OK, EXIT_SIGINT, EXIT_SIGTERM, EXIT_USAGE, FORMATTER, NEGATIVE_VALUE_RE,
                      Parser, Terminated, UsageError, parse_mask, parse_rational, parse_window, resolve)
 
 __all__ = ["main", "build_parser", "COMMANDS", "UsageError", "Terminated", "parse_rational", "parse_mask",
-           "parse_window", "resolve", "EXIT_OK", "EXIT_FAIL", "EXIT_USAGE", "EXIT_SIGINT", "EXIT_SIGTERM",
-           "SCHEMA_LIST", "SCHEMA_ANALYZE", "SCHEMA_NORM", "SCHEMA_RANGE", "SCHEMA_HOLDER"]
+           "parse_window", "resolve", "EXIT_OK", "EXIT_FAIL", "EXIT_USAGE", "EXIT_SIGINT", "EXIT_SIGTERM"]
 
 # in the order of `subdivcert --help`
 _MODULES = {"list": cmd_list, "analyze": cmd_analyze, "norm": cmd_norm, "range": cmd_range,
@@ -87,6 +83,10 @@ def main(argv=None) -> int:
     from ..schemes import SchemeError
 
     argv = list(sys.argv[1:] if argv is None else argv)
+    from ..inputs import INT_STR_DIGITS
+
+    if hasattr(sys, "set_int_max_str_digits") and 0 < sys.get_int_max_str_digits() < INT_STR_DIGITS:
+        sys.set_int_max_str_digits(INT_STR_DIGITS)  # exact results may legitimately be long; explicit cap
     raw_argv = list(argv)
     # a negative number or a mask like "-1/16,0,9/16,..." is a value, not an option:
     # a leading space keeps argparse from reading it as one (parsers strip it again)
@@ -105,10 +105,7 @@ def main(argv=None) -> int:
             cmd = "subdivcert diff"
             return cmd_diff.run_raw(raw_argv[1:])
         parser = build_parser()
-        if argv[:1] == ["check"]:
-            args, extra = parser.parse_known_args(argv)
-        else:
-            args, extra = parser.parse_args(argv), []
+        args, extra = parser.parse_args(argv), []
         cmd = f"subdivcert {args.cmd}"
         if args.cmd == "check":
             return cmd_check.run(args, extra)
@@ -121,18 +118,30 @@ def main(argv=None) -> int:
     except NormTooLarge as e:
         print(f"{cmd}: refused: {_one_line(e)}", file=sys.stderr)
         return EXIT_USAGE
+    except UnicodeEncodeError as e:  # an environment problem, not bad input
+        print(f"{cmd}: environment error: the output encoding ({e.encoding}) cannot represent the result; "
+              "set PYTHONIOENCODING=utf-8", file=sys.stderr)
+        return EXIT_FAIL
     except (SchemeError, NotDivisible, ValueError, ZeroDivisionError, OverflowError) as e:
         if debug:
             raise
         print(f"{cmd}: error: {_one_line(e)}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        print(f"{cmd}: interrupted (SIGINT); files already written are complete, rerun to finish", file=sys.stderr)
+        print(f"{cmd}: interrupted (SIGINT)" + ("; files already written are complete, rerun to finish"
+                                                if cmd == "subdivcert reproduce" else "; nothing was written"), file=sys.stderr)
         return EXIT_SIGINT
     except Terminated:
-        print(f"{cmd}: terminated (SIGTERM); files already written are complete, rerun to finish", file=sys.stderr)
+        print(f"{cmd}: terminated (SIGTERM)" + ("; files already written are complete, rerun to finish"
+                                                 if cmd == "subdivcert reproduce" else "; nothing was written"), file=sys.stderr)
         return EXIT_SIGTERM
     except BrokenPipeError:
+        return EXIT_FAIL
+    except OSError as e:  # an environment problem (permissions, disk): one line, exit 1
+        if debug:
+            raise
+        print(f"{cmd}: environment error: {e.strerror or type(e).__name__}"
+              + (f": {e.filename}" if getattr(e, "filename", None) else ""), file=sys.stderr)
         return EXIT_FAIL
     except Exception as e:  # an internal error: one line, exit 1
         if debug:

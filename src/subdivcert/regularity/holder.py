@@ -249,25 +249,29 @@ def _statements(lb: Optional[LowerBound], ub: Optional[UpperBound], exact: Optio
 
 
 def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int = 2, polytope: bool = True,
-                  max_vertices: Optional[int] = None) -> HolderResult:
+                  max_vertices: Optional[int] = None, progress=None) -> HolderResult:
     """Certified ``lower <= alpha <= upper`` (module docstring for the theorems and conditions).
 
     The lower bound is the polytope's when it closes, else the norms' (a closed polytope is within its
     relaxation of ``k - 1 - log2 JSR``, which no norm bound exceeds since ``N_l^(1/l) >= JSR``).  The upper
     bound is tried at the lower bound's gamma (where ``C^gamma`` is certified) with the best candidate
     words of the reduced system's search (ties: the mirror word), and at ``gamma - 1`` only when that gives
-    nothing.  ``None`` fields are "unknown".
+    nothing.  ``None`` fields are "unknown".  ``progress(stage)`` (optional, display only) is called at
+    each stage.
     """
     if not isinstance(scheme, Scheme):
         raise SchemeError("holder_bounds needs a Scheme (for a family use family.at(t))")
     scheme.check_convergence_conditions()
+    tick = progress or (lambda stage: None)
     lb = lb_norm = None
     pstatus, preason = "not tried", ""
     if polytope:
+        tick("invariant polytope")
         kw = {} if max_vertices is None else {"max_vertices": max_vertices}
         lb, pres = polytope_lower(scheme, **kw)
         pstatus, preason = pres.status, pres.reason
     if lb is None:  # a closed polytope needs no norm bound: N_l(b_gamma)^(1/l) >= JSR_gamma, so none is larger
+        tick("lower bound (norms)")
         lb = lb_norm = lower_bound(scheme, ell_max)
     if lb is None:
         return HolderResult(scheme, None, None, "no C^0 certificate: nothing is certified", None, pstatus, preason)
@@ -280,6 +284,7 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
     for g in (lb.gamma, lb.gamma - 1):  # gamma - 1 only when gamma gives nothing (a bound there is <= gamma < lower)
         if g < 0:
             continue
+        tick(f"upper bound at gamma = {g} (spectral radii)")
         ub, reason = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma), words=words)
         if ub is not None:
             break
