@@ -320,7 +320,7 @@ def _component_interval(comp):
 
 
 def check_two_sided(obj, out) -> None:
-    nm, prm, a0, a1 = _family(obj)
+    nm, prm, a0, a1 = _family(obj, out)
     out.name = nm
     gamma = parse.integer(parse.field(obj, "gamma"), "gamma", 1, 64)
     rng = parse.field(obj, "range")
