@@ -30,6 +30,9 @@ def add_parser(sub) -> None:
                    help="local worker processes for the window's pieces (default 1); the output does not depend on it")
     a.add_argument("--dask", metavar="ADDRESS", help="run the pieces on an existing Dask scheduler instead")
     a.add_argument("--json", action="store_true", help="machine-readable output (schema subdivcert-range/2, docs/json.md)")
+    a.add_argument("--sides", choices=("one", "both"), default="one",
+                   help="both: also prove where the family is NOT C^gamma and report the gap (kind two_sided, gamma >= 1)")
+    a.add_argument("--certificate", metavar="FILE", help="with --sides both: write the two_sided certificate (JSON) to FILE")
     progress_args(a)
 
 
@@ -67,6 +70,10 @@ def run(args) -> int:
     except ImportError as e:
         print(f"subdivcert range: the tension engine (subdivcert.tension) is not available in this build: {e}", file=sys.stderr)
         return EXIT_FAIL
+    if args.sides == "both":
+        return _run_both(fam, args, window, ell)
+    if args.certificate:
+        raise UsageError("--certificate needs --sides both")
     ex, close, abort = executor(args.jobs, args.dask)
     try:
         with FractionBar(f"{fam.name} C^{args.gamma}", enabled=progress_enabled(args)) as bar:
@@ -91,4 +98,33 @@ def run(args) -> int:
     if res.kind == "empty":
         print(f"subdivcert range: no admissible point: N_{ell}(b_{args.gamma}) >= 1 (or no divisibility) on the whole window (proof in the record)", file=sys.stderr)
         return EXIT_USAGE
+    return EXIT_OK
+
+
+def _run_both(fam, args, window, ell) -> int:
+    """``--sides both``: :func:`subdivcert.regularity.ranges.two_sided` (the same split of the window as one side)."""
+    from .. import tension
+    from ..certificates import atomic_write_text, json_text
+    from ..regularity import ranges
+
+    if args.gamma < 1:
+        raise UsageError("--sides both needs --gamma >= 1 (the necessary side works at level gamma - 1)")
+    if fam.divisibility_points(args.gamma) is not None:
+        raise UsageError(f"--sides both needs (1+z)^{args.gamma + 1} | a_{fam.param} for every {fam.param}")
+    ex, close, abort = executor(args.jobs, args.dask)
+    try:
+        res = ranges.two_sided(fam, args.gamma, ell, window, pieces=tension.PIECES, executor=ex)
+    except BaseException:
+        abort()
+        raise
+    close()
+    rec = res.record()
+    if args.certificate:
+        from pathlib import Path
+
+        atomic_write_text(Path(args.certificate), json_text(rec))
+    if args.json:
+        out({"schema": "subdivcert-range-two-sided/1", "certificate": rec})
+    else:
+        print(res.text())
     return EXIT_OK

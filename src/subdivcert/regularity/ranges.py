@@ -108,6 +108,29 @@ class TwoSidedResult:
                 "claim": f"{fam['name']}: C^{self.gamma} for {fam['param']} in {desc}; not C^{self.gamma} for {fam['param']} in {nots or 'nothing proved'}",
                 "hypotheses": HYPOTHESES}
 
+    def text(self) -> str:
+        """A readable summary (every number exact, certified or an exact algebraic end)."""
+        prm = self.family.param
+        iv = lambda a, b, o1, o2: f"{'(' if o1 else '['}{fmt_decimal(a, 12)}, {fmt_decimal(b, 12)}{')' if o2 else ']'}"  # noqa: E731
+        lines = [f"{self.family.name}: C^{self.gamma} from both sides, window [{fmt_decimal(self.window[0], 12)}, {fmt_decimal(self.window[1], 12)}]"]
+        for lo, hi, o1, o2 in self.c_gamma():
+            lines.append(f"  proved C^{self.gamma}:     {prm} in {iv(lo, hi, o1, o2)}")
+        for p in self.not_c_gamma():
+            lines.append(f"  proved not C^{self.gamma}: {prm} in {p.interval_text()}  (eigenvalue of T_{''.join(map(str, p.word))} "
+                         f"beyond 2^-{len(p.word)} at level {p.g0})")
+            if p.end is not None:
+                e = p.end
+                what = (f"{prm}* = {e['rational']}" if "rational" in e else
+                        f"{prm}* = {e['decimal']}... (root of {e.get('defining_poly')} in {e['isolating']})")
+                lines.append(f"      the true end: {what}")
+        for a, b in self.gaps():
+            lines.append(f"  undecided:            {prm} in [{fmt_decimal(a, 15)}, {fmt_decimal(b, 15)}] (width {fmt_decimal(b - a, 3, 'up')})"
+                         if a != b else f"  undecided:            the point {prm} = {fmt_rational(a)}")
+        for ci, sd in self.sides:
+            if sd.reason and sd.reason != "ok":
+                lines.append(f"  note ({'upper' if sd.direction > 0 else 'lower'} end of component {ci + 1}): {sd.reason}")
+        return "\n".join(lines)
+
     def gap_width(self) -> Optional[Fraction]:
         g = self.gaps()
         return max((b - a for a, b in g), default=None) if g else None
