@@ -65,18 +65,18 @@ THEOREM_NECESSARY = ("Daubechies-Lagarias 1992 / Rioul 1992, as in subdivcert.re
 
 # ------------------------------------------------------------------ polynomials in t
 def interpolate(points: list, values: list) -> list:
-    """Coefficients (low first, Fractions) of the polynomial of degree < len(points) through the values (Lagrange, exact)."""
-    x = flint.fmpq_poly([0, 1])
-    P = flint.fmpq_poly(0)
-    for i, (ti, yi) in enumerate(zip(points, values)):
-        if yi == 0:
-            continue
-        term = flint.fmpq_poly([to_fmpq(yi)])
-        for j, tj in enumerate(points):
-            if j != i:
-                term = term * (x - to_fmpq(tj)) / to_fmpq(Fraction(ti) - Fraction(tj))
-        P += term
-    return [to_fraction(c) for c in P.coeffs()]
+    """Coefficients (low first, Fractions) of the polynomial of degree < len(points) through the values
+    (Newton's divided differences, exact)."""
+    xs = [to_fmpq(Fraction(t)) for t in points]
+    c = [to_fmpq(Fraction(v)) for v in values]
+    n = len(xs)
+    for k in range(1, n):
+        for i in range(n - 1, k - 1, -1):
+            c[i] = (c[i] - c[i - 1]) / (xs[i] - xs[i - k])
+    P = flint.fmpq_poly([c[n - 1]])
+    for i in range(n - 2, -1, -1):
+        P = P * flint.fmpq_poly([-xs[i], 1]) + c[i]
+    return [to_fraction(x) for x in P.coeffs()]
 
 
 def eval_points(n: int, avoid=None) -> list:
@@ -170,34 +170,31 @@ def q_system(family: Family, t: Fraction) -> "flint.fmpq_mat":
     return flint.fmpq_mat(n, n, [to_fmpq(x) for r in rows for x in r])
 
 
-def phi_dyadic(family: Family, t: Fraction, level: int) -> dict:
-    """``{p: phi_t(p / 2^level)}`` from the system of condition 2 (None if ``q(t) = 0``)."""
+def phi_dyadic(family: Family, t: Fraction, level: int) -> Optional[dict]:
+    """``{p: phi_t(p / 2^level)}`` from the system of condition 2 (None if ``q(t) = 0``); the dyadic levels by
+    ``phi(p/2^M) = sum_j a_j phi((p - j 2^(M-1)) / 2^(M-1))`` as exact matrix products (FLINT)."""
     lo, c = _mask(family, t)
     hi = lo + len(c) - 1
     Mq = q_system(family, t)
     n = Mq.nrows()
     if Mq.det() == 0:
         return None
-    rhs = flint.fmpq_mat(n, 1, [0] * (n - 1) + [1])
-    sol = Mq.solve(rhs)
-    vals = {i: to_fraction(sol[k, 0]) for k, i in enumerate(range(lo + 1, hi))}
-    vals[lo] = vals[hi] = Fraction(0)
-
-    def coef(k):
-        i = k - lo
-        return c[i] if 0 <= i < len(c) else Fraction(0)
-
+    sol = Mq.solve(flint.fmpq_mat(n, 1, [0] * (n - 1) + [1]))
+    v = flint.fmpq_mat(hi - lo + 1, 1, [0] + [sol[k, 0] for k in range(n)] + [0])  # phi(lo) = phi(hi) = 0
+    cq = [to_fmpq(x) for x in c]
     for M in range(1, level + 1):
-        new = {}
-        for p in range(lo * 2 ** M, hi * 2 ** M + 1):
-            tot = Fraction(0)
+        s_prev, s_new = 2 ** (M - 1), 2 ** M
+        rows, cols = (hi - lo) * s_new + 1, (hi - lo) * s_prev + 1
+        A = flint.fmpq_mat(rows, cols)
+        for pi in range(rows):
+            p = lo * s_new + pi
             for j in range(lo, hi + 1):
-                qq = p - j * 2 ** (M - 1)
-                if qq in vals and coef(j):
-                    tot += coef(j) * vals[qq]
-            new[p] = tot
-        vals = new
-    return vals
+                qi = p - j * s_prev - lo * s_prev
+                if 0 <= qi < cols and cq[j - lo] != 0:
+                    A[pi, qi] = cq[j - lo]
+        v = A * v
+    s_l = 2 ** level
+    return {lo * s_l + i: to_fraction(v[i, 0]) for i in range(v.nrows())}
 
 
 def _diff_rows(n: int, order: int) -> list:

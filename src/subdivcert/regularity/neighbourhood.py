@@ -98,19 +98,16 @@ def neighbourhood(family: Family, gamma: int, t0: Fraction, max_vertices: int = 
     Vt = np.ascontiguousarray(Vf.T)
     start = lp.independent_rows(Vt)
     one = flint.fmpq(1)
+    pairs = [(i, e) for i in range(len(V)) for e in range(len(T1))]
+    ys = [T1[e] * V[i] for i, e in pairs]
+    Y = np.array([[float(to_fraction(x)) for x in y.entries()] for y in ys])
+    found = lp.solve_batch(Vt, Y, [start] * len(pairs)) if len(start) == Vt.shape[1] else [None] * len(pairs)
     wits, M = [], flint.fmpq(0)
-    for i, v in enumerate(V):
-        for e, T in enumerate(T1):
-            y = T * v
-            yf = np.array([float(to_fraction(x)) for x in y.entries()])
-            g = lp.gauge(Vf, yf, start=start)
-            if g is None:
-                cs = []
-            else:
-                cs = [(j, _short(float(c), one)) for j, c in enumerate(g[1]) if c != 0]
-            val = _witness_value(y, V, cs, K)[0]
-            wits.append((i, e, tuple((j, to_fraction(c)) for j, c in cs)))
-            M = max(M, val)
+    for (i, e), y, res in zip(pairs, ys, found):
+        cs = [] if res is None else [(j, _short(float(c), one)) for j, c in zip(res.basis, res.c) if c != 0]
+        val = _witness_value(y, V, cs, K)[0]
+        wits.append((i, e, tuple((j, to_fraction(c)) for j, c in cs)))
+        M = max(M, val)
     Mq = to_fraction(M)
     rho = cert.rho
     if Mq == 0:
