@@ -42,6 +42,7 @@ isolating interval), or a rational.  Nothing is claimed at ``t*`` itself (the bo
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from fractions import Fraction
 from math import comb
@@ -197,11 +198,13 @@ def phi_dyadic(family: Family, t: Fraction, level: int) -> Optional[dict]:
     return {lo * s_l + i: to_fraction(v[i, 0]) for i in range(v.nrows())}
 
 
+@functools.lru_cache(maxsize=64)
 def _diff_rows(n: int, order: int) -> list:
     return [[Fraction((-1) ** (order - (q - r)) * comb(order, q - r)) if 0 <= q - r <= order else Fraction(0) for q in range(n)]
             for r in range(n - order)]
 
 
+@functools.lru_cache(maxsize=64)
 def _right_inverse(n: int, order: int) -> list:
     """``n x (n - order)``: ``F_0 = ... = F_(order-1) = 0``, then forward substitution (``D R = I``)."""
     dim = n - order
@@ -224,10 +227,20 @@ def h_matrix(family: Family, g0: int, t: Fraction, level: int, L: int = L_WINDOW
     lo, hi = support_bound(family.a0, family.a1)
     W = list(range(1 - hi, L - lo))
     G = [[vals.get(p - j * 2 ** level, Fraction(0)) for j in W] for p in range(L * 2 ** level + 1)]
-    Dp = _diff_rows(len(G), g0 + 1)
-    R = _right_inverse(len(W), g0 + 1)
-    mat = lambda rows: flint.fmpq_mat(len(rows), len(rows[0]), [to_fmpq(x) for r in rows for x in r])  # noqa: E731
-    return mat(Dp) * mat(G) * mat(R)
+    return _fmat(_diff_rows(len(G), g0 + 1)) * _mat(G) * _fmat(_right_inverse(len(W), g0 + 1))
+
+
+def _mat(rows) -> "flint.fmpq_mat":
+    return flint.fmpq_mat(len(rows), len(rows[0]), [to_fmpq(x) for r in rows for x in r])
+
+
+@functools.lru_cache(maxsize=64)
+def _fmat_cached(rows: tuple) -> "flint.fmpq_mat":
+    return _mat(rows)
+
+
+def _fmat(rows) -> "flint.fmpq_mat":
+    return _fmat_cached(tuple(tuple(r) for r in rows))
 
 
 def injectivity_rows(family: Family, g0: int, t: Fraction, d: int) -> Optional[tuple[int, list]]:

@@ -40,6 +40,7 @@ from .transitions import transitions_on
 
 MAX_VERTICES = 400  # per polytope of the chain
 MAX_STEPS = 400  # polytopes tried per chain
+MAX_WORD = 6  # candidate words of a chain's polytopes (a speed-up: a wrong candidate costs vertices, never soundness)
 
 
 @dataclass
@@ -82,12 +83,12 @@ def neighbourhood(family: Family, gamma: int, t0: Fraction, max_vertices: int = 
     rs = reduced_system(s, k)
     if rs.dim == 0:
         return None
-    est = search_words(rs.T, 10, top=1)
+    est = search_words(rs.T, MAX_WORD, top=1)
     if not est or not 0 < est[0][0] < 1:
         return None
     r0 = est[0][0]
     relax = (1 / r0 - 1) / 4
-    res = find_polytope(s, k=k, max_vertices=max_vertices, relax=relax)
+    res = find_polytope(s, k=k, max_vertices=max_vertices, relax=relax, max_word=MAX_WORD)
     if res.status != "closed" or not res.certificate.rho < 1:
         return None
     cert = res.certificate
