@@ -65,6 +65,92 @@ def _row(fam, n, s, res):
 HEADER = ["scheme", "lower", "lower_decimal", "lower_method", "upper", "upper_decimal", "exact", "upper_closed_form", "polytope", "reason"]
 
 
+# ------------------------------------------------------------------ CLLY S_L: two-sided C^gamma ranges
+CLLY_LS = range(1, 5)  # Table 4 rows of L = 1..4 (L = 5..8 work too, at 5-20 s of CPU per row: beyond the budget)
+CLLY_RANGES = True  # part of this producer
+
+
+def _clly_rows():
+    from ..families import clly
+    from ..papers.clly2006 import TABLE4_PRINTED
+
+    out = []
+    for L in CLLY_LS:
+        fam = clly(L)
+        for g in sorted(TABLE4_PRINTED.get(L, {})):
+            if g >= 1 and fam.divisibility_points(g) is None:
+                out.append((L, g))
+    return out
+
+
+def _clly_task(item):
+    from ..families import clly
+    from .ranges import two_sided
+
+    L, g = item
+    return L, g, two_sided(clly(L), g)
+
+
+def _ends(res):
+    """The exact ends t*_lo, t*_hi of the necessary pieces next to the (first) component, as ``(value_lo, value_hi, text)``
+    (a rational or the isolating interval's inner end), or None for a side without one."""
+    lo = hi = None
+    for _c, sd in res.sides:
+        if sd.piece is None or sd.piece.end is None:
+            continue
+        e = sd.piece.end
+        v = Fraction(e["rational"]) if "rational" in e else Fraction(e["isolating"][0 if sd.direction > 0 else 1])
+        if sd.direction > 0:
+            hi = (v, e)
+        else:
+            lo = (v, e)
+    return lo, hi
+
+
+CLLY_HEADER = ["L", "gamma", "l13_lower", "l13_upper", "l13_length", "proved_lower", "proved_upper", "proved_length",
+               "end_lower", "end_upper", "end_length", "gain_at_least", "gain_at_most", "gap_max", "certificate"]
+
+
+def _clly_outputs(ctx, results) -> list[Claim]:
+    from ..certificates import csv_text
+
+    rows, claims = [], []
+    for L, g, res in results:
+        cert = f"{CERT_DIR}/clly_S{L}_C{g}_two_sided.json"
+        ctx.write_json(cert, res.record())
+        comps = res.range_result.components
+        if not comps:
+            continue
+        l13_lo, l13_hi = comps[0].cover[0][0], comps[-1].cover[-1][1]
+        (p_lo, p_hi, _o1, _o2) = res.c_gamma()[0]
+        e_lo, e_hi = _ends(res)
+        end_len = (e_hi[0] - e_lo[0]) if (e_lo and e_hi) else None
+        l13_len, p_len = l13_hi - l13_lo, p_hi - p_lo
+        gap = res.gap_width()
+        rows.append([L, g, fmt_decimal(l13_lo, 12), fmt_decimal(l13_hi, 12), fmt_decimal(l13_len, 12, "down"),
+                     fmt_decimal(p_lo, 12), fmt_decimal(p_hi, 12), fmt_decimal(p_len, 12, "down"),
+                     e_lo[1]["decimal"] if e_lo else "", e_hi[1]["decimal"] if e_hi else "",
+                     fmt_decimal(end_len, 12, "up") if end_len is not None else "",
+                     fmt_decimal(p_len - l13_len, 12, "down"), fmt_decimal(end_len - l13_len, 12, "up") if end_len is not None else "",
+                     fmt_decimal(gap, 3, "up") if gap is not None else "", cert])
+        if end_len is None:
+            continue
+        claims.append(Claim(PAPER, f"clly-S{L}-C{g}-true-range", "CLLY 2006 Table 4 (l = 13), both sides",
+                            f"S_{L} is C^{g} exactly on an interval longer than the l = 13 one (omega)",
+                            f"[{fmt_decimal(l13_lo, 8)}, {fmt_decimal(l13_hi, 8)}] (l = 13, sufficient only)",
+                            f"C^{g} proved on [{fmt_decimal(p_lo, 10)}, {fmt_decimal(p_hi, 10)}], not C^{g} on "
+                            + " and ".join(pc.interval_text() for pc in res.not_c_gamma())
+                            + f", next to the exact ends {e_lo[1]['decimal']} and {e_hi[1]['decimal']}: the true C^{g} interval "
+                            f"(the component) is longer than the l = 13 one by between "
+                            f"{fmt_decimal(p_len - l13_len, 8, 'down')} and {fmt_decimal(end_len - l13_len, 8, 'up')}",
+                            "improved", cert,
+                            "sufficient: the N_13 cover extended by polytope neighbourhoods (JSR < 1); necessary: a real eigenvalue of "
+                            "T_w(b_(gamma-1)) beyond 2^-|w| with exact injectivity on whole omega-intervals (kind two_sided); "
+                            f"undecided gap at most {fmt_decimal(gap, 3, 'up')}"))
+    ctx.write_text("regularity_clly_ranges.csv", csv_text(CLLY_HEADER, rows))
+    return claims
+
+
 def produce(ctx) -> list[Claim]:
     results = ctx.map(_task, _schemes(), label="regularity")
     claims = []
@@ -98,4 +184,6 @@ def produce(ctx) -> list[Claim]:
                                 + ("" if res.polytope_status == "closed" else f"; polytope {res.polytope_status}: {res.polytope_reason}")))
     ctx.write_table("regularity_dd", HEADER, rows_dd)
     ctx.write_table("regularity_dfh", ["published_RH"] + HEADER, [[PUB_RH[i + 1]] + r for i, r in enumerate(rows_dfh)])
+    if CLLY_RANGES:
+        claims += _clly_outputs(ctx, ctx.map(_clly_task, _clly_rows(), label="clly two-sided ranges"))
     return claims
