@@ -93,7 +93,7 @@ def test_budget_reports_unknown_with_bracket():
     """A polytope search that does not close within its budget says why and keeps the best proved bracket."""
     r = holder_bounds(dfh_2n_point(5), max_vertices=10)
     assert r.polytope_status == "unknown" and r.polytope_reason == "budget"
-    assert r.lower.method == "norm" and r.lower.value < r.upper.value and r.exact is None
+    assert r.lower.method in ("norm", "rioul") and r.lower.value < r.upper.value and r.exact is None
 
 
 def test_not_dominant_candidate():
@@ -128,3 +128,35 @@ def test_cli_holder_writes_checkable_certificates(capsys, tmp_path):
     assert rc == 0 and "not attained" in out
     rc, out, err = _run(capsys, ["check", str(tmp_path / "dd_4_holder.json")])
     assert rc == 0 and "alpha = 2 exactly" in out
+
+
+def test_rioul_estimate_uses_every_factor():
+    """Rioul's sup-norm estimate (regularity.rioul): for DFH eq. (1), N_1(b_4) = 9/4 already gives 2 - log2(9/16)
+    (issue 10: the float experiment reached the exact exponent); sharper than the plain norm bound, never above the
+    certified upper bound (DFH n = 3, DD 8)."""
+    import math
+    from subdivcert.regularity.rioul import rioul_lower
+    r = rioul_lower(dfh_four_point(), 4)
+    assert abs(float(r.value) - (2 - math.log2(9 / 16))) < 1e-8 and r.method == "rioul"
+    for s in (dfh_2n_point(3), deslauriers_dubuc(4)):
+        ri = rioul_lower(s, 14)
+        hb = holder_bounds(s, polytope=False)
+        assert hb.norm_lower is not None and ri.value > hb.norm_lower.value
+        assert hb.upper is not None and ri.value <= hb.upper.value
+        assert hb.lower.value >= ri.value  # both bounds kept, the larger reported
+
+
+@given(st.fractions(min_value=Fraction(1, 100), max_value=Fraction(10 ** 6)), st.integers(1, 16), st.integers(1, 12))
+@settings(max_examples=40, deadline=None, derandomize=True)
+def test_rioul_lower_from_norm_law(N, ell, k):
+    """value <= min(k, k-1-log2(N)/ell) within 1e-8, and the level gamma has (N/2^(m ell))^(1/ell) < 1."""
+    import math
+    from subdivcert.regularity.rioul import lower_from_norm
+    got = lower_from_norm(k, N, ell)
+    real = min(k, k - 1 - math.log2(N) / ell)
+    if got is None:
+        assert real <= 1e-9  # no level gamma >= 0: the estimate says nothing
+        return
+    value, gamma, capped = got
+    assert value <= real + 1e-12 and real - value < 1e-8
+    assert N < Fraction(2) ** ((k - 1 - gamma) * ell)

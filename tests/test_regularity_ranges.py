@@ -148,3 +148,14 @@ def test_cli_sides_both(capsys, tmp_path):
     assert rc == 0 and "proved not C^1" in out and "undecided" in out
     rc, out, err = _run(capsys, ["check", str(f)])
     assert rc == 0
+
+
+def test_clly_s2_true_end_is_one_half():
+    """CLLY S_2, C^1: the l = 13 range stops at 0.4781; the two-sided range ends exactly at omega = 1/2 (a rational root
+    of the eigenvalue polynomial), with the certificate re-proved (our proof; Table 4 prints .47779109, an l = 13 value)."""
+    from subdivcert.regularity.tables import _clly_task
+    L, g, res = _clly_task((2, 1))
+    up = max(res.not_c_gamma(), key=lambda p: p.lo)
+    assert up.end["rational"] == "1/2" and up.lo == Fraction(1, 2) and up.open_lo
+    assert res.c_gamma()[0][1] > Fraction(4999998, 10 ** 7)
+    assert check_certificate(json.loads(json_text(res.record()))).ok

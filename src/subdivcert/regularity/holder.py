@@ -57,6 +57,7 @@ from ..certificates import fmt_decimal, fmt_rational
 from ..schemes import Scheme, SchemeError
 from .polytope import THEOREM_LOWER as THEOREM_POLYTOPE_LOWER, PolytopeCertificate, find_polytope, reduced_system
 from .rationals import rational_below_log_ratio, round_dyadic
+from .rioul import THEOREM_RIOUL, rioul_lower
 from .spectral import UpperBound, search_words, upper_bound
 
 THEOREM_LOWER = ("Rioul 1992 / Dyn-Levin 2002 §4 (Cor. 4.11): N_l(b_gamma) < 1 implies C^gamma and "
@@ -81,7 +82,7 @@ class LowerBound:
         d = {"value": fmt_rational(self.value), "value_decimal": fmt_decimal(self.value, 9, "down"), "gamma": self.gamma,
              "ell": self.ell, "norm_bound": fmt_rational(self.norm_bound),
              "norm_exact": None if self.norm_exact is None else fmt_rational(self.norm_exact), "capped": self.capped,
-             "method": self.method, "theorem": THEOREM_LOWER if self.method == "norm" else THEOREM_POLYTOPE}
+             "method": self.method, "theorem": {"norm": THEOREM_LOWER, "rioul": THEOREM_RIOUL}.get(self.method, THEOREM_POLYTOPE)}
         if self.polytope is not None:
             c = self.polytope
             d.update({"k": c.k, "rho": fmt_rational(c.rho), "mode": c.mode, "vertices": len(c.vertices), "dim": c.dim,
@@ -178,6 +179,7 @@ class HolderResult:
     polytope_reason: str = ""
     statements: tuple = ()  # what is proved on each side, in words
     norm_lower: Optional[LowerBound] = None
+    rioul_lower: Optional[LowerBound] = None  # Rioul's estimate (:mod:`.rioul`), computed beside the norm bound
 
     @property
     def gap(self) -> Optional[Fraction]:
@@ -270,9 +272,13 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
         kw = {} if max_vertices is None else {"max_vertices": max_vertices}
         lb, pres = polytope_lower(scheme, **kw)
         pstatus, preason = pres.status, pres.reason
+    lb_rioul = None
     if lb is None:  # a closed polytope needs no norm bound: N_l(b_gamma)^(1/l) >= JSR_gamma, so none is larger
         tick("lower bound (norms)")
         lb = lb_norm = lower_bound(scheme, ell_max)
+        lb_rioul = rioul_lower(scheme, min(ell_max, 14))
+        if lb_rioul is not None and (lb is None or lb_rioul.value > lb.value):
+            lb = lb_rioul
     if lb is None:
         return HolderResult(scheme, None, None, "no C^0 certificate: nothing is certified", None, pstatus, preason)
     words = None
@@ -293,7 +299,7 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
     exact = _exact_form(lb, ub) if ub is not None else None
     if exact is None and ub is not None and lb is not lb_norm and lb_norm is not None:
         exact = _exact_form(lb_norm, ub)
-    return HolderResult(scheme, lb, ub, reason, exact, pstatus, preason, _statements(lb, ub, exact), lb_norm)
+    return HolderResult(scheme, lb, ub, reason, exact, pstatus, preason, _statements(lb, ub, exact), lb_norm, lb_rioul)
 
 
 def certificates(res: HolderResult) -> dict:
