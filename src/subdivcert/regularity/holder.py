@@ -121,7 +121,9 @@ def lower_bound(scheme: Scheme, ell_max: int = 16, gammas=None, search_ell: int 
     the best gamma and its neighbours at ``l <= ell_max``.  Every reported
     value is then proved (exact norm or certified enclosure).  ``None`` when no
     ``N_l(b_gamma) < 1`` is found ("unknown", not "not convergent").
+    Precondition, checked: ``a(1) = 2``, ``a(-1) = 0`` (:class:`SchemeError`).
     """
+    scheme.check_convergence_conditions()
     k = scheme.factor_order()
     gl = list(range(0, k)) if gammas is None else [g for g in gammas if 0 <= g < k]
     if not gl:
