@@ -13,9 +13,9 @@
 * ``dfh_float_polytope_seconds`` — the plain float baseline of the lower side: the same invariant
   polytope search in floats only (no exact vertices, no witness re-proved);
 * ``proof_over_float`` — proof time / the sum of the two baselines;
-* ``regularity_producer_seconds_target_25`` — every scheme of the ``regularity`` producer
-  (:func:`subdivcert.regularity.tables._schemes`), in process, certificates included (budget: 25 s);
-* ``ranges`` — the two-sided C^gamma ranges (:mod:`subdivcert.regularity.ranges`), when ``ranges=True``:
+* ``regularity_producer_seconds_target_25`` — every task of the ``regularity`` producer (the schemes of
+  :func:`subdivcert.regularity.tables._schemes` and the CLLY two-sided rows), in process (budget: 25 s);
+* the two-sided C^gamma ranges (:mod:`subdivcert.regularity.ranges`), when ``ranges=True``:
   ``dgl_C1_seconds_target_120`` / ``dfh_tension_C2_seconds_target_120`` and their gaps
   (``*_gap_target_1e-5``).
 """
@@ -73,11 +73,14 @@ def bench(ns=range(3, 11), producer: bool = True, ranges: bool = True) -> dict:
     base = out["dfh_float_bruteforce_seconds"] + out["dfh_float_polytope_seconds"]
     out["proof_over_float"] = round(t / base, 2) if base else None
     if producer:
-        from subdivcert.regularity.tables import _schemes, _task
+        from subdivcert.regularity import tables
 
         t0 = time.process_time()
-        for item in _schemes():
-            _task(item)
+        for item in tables._schemes():
+            tables._task(item)
+        if tables.CLLY_RANGES:
+            for item in tables._clly_rows():
+                tables._clly_task(item)
         tp = time.process_time() - t0
         out["regularity_producer_seconds_target_25"] = round(tp, 2)
         out["regularity_producer_verdict"] = "met" if tp <= 25 else "missed"
@@ -87,7 +90,7 @@ def bench(ns=range(3, 11), producer: bool = True, ranges: bool = True) -> dict:
         except ImportError:  # pragma: no cover - not built yet
             rg = None
         if rg is not None:
-            out["ranges"] = rg.bench()
+            out.update(rg.bench())
     out["load_after"] = _load()
     return out
 
