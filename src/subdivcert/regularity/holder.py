@@ -7,7 +7,7 @@ and ``phi`` is one of them).  ``phi in C^s`` with ``s = r + beta``, ``r`` intege
 ``b_gamma = 2^gamma a / (1+z)^(gamma+1)``, ``N_l`` the class-sum norm, ``k`` the
 factor order (``(1+z)^k | a``), ``T_e(b)`` the transition matrices (:mod:`.transitions`).
 
-Lower bounds (the larger certified one is reported):
+Lower bounds (the polytope's when it closes, else the norms': :func:`holder_bounds`):
 
 * *Norms* (Rioul 1992, *Simple regularity criteria for subdivision schemes*, SIAM
   J. Math. Anal. 23:1544–1576, the sup-norm criterion; Dyn–Levin 2002, *Subdivision
@@ -57,6 +57,7 @@ from ..certificates import fmt_decimal, fmt_rational
 from ..schemes import Scheme, SchemeError
 from .polytope import THEOREM_LOWER as THEOREM_POLYTOPE_LOWER, PolytopeCertificate, find_polytope, reduced_system
 from .rationals import rational_below_log_ratio, round_dyadic
+from .rioul import THEOREM_RIOUL, rioul_lower
 from .spectral import UpperBound, search_words, upper_bound
 
 THEOREM_LOWER = ("Rioul 1992 / Dyn-Levin 2002 §4 (Cor. 4.11): N_l(b_gamma) < 1 implies C^gamma and "
@@ -81,7 +82,7 @@ class LowerBound:
         d = {"value": fmt_rational(self.value), "value_decimal": fmt_decimal(self.value, 9, "down"), "gamma": self.gamma,
              "ell": self.ell, "norm_bound": fmt_rational(self.norm_bound),
              "norm_exact": None if self.norm_exact is None else fmt_rational(self.norm_exact), "capped": self.capped,
-             "method": self.method, "theorem": THEOREM_LOWER if self.method == "norm" else THEOREM_POLYTOPE}
+             "method": self.method, "theorem": {"norm": THEOREM_LOWER, "rioul": THEOREM_RIOUL}.get(self.method, THEOREM_POLYTOPE)}
         if self.polytope is not None:
             c = self.polytope
             d.update({"k": c.k, "rho": fmt_rational(c.rho), "mode": c.mode, "vertices": len(c.vertices), "dim": c.dim,
@@ -120,7 +121,9 @@ def lower_bound(scheme: Scheme, ell_max: int = 16, gammas=None, search_ell: int 
     the best gamma and its neighbours at ``l <= ell_max``.  Every reported
     value is then proved (exact norm or certified enclosure).  ``None`` when no
     ``N_l(b_gamma) < 1`` is found ("unknown", not "not convergent").
+    Precondition, checked: ``a(1) = 2``, ``a(-1) = 0`` (:class:`SchemeError`).
     """
+    scheme.check_convergence_conditions()
     k = scheme.factor_order()
     gl = list(range(0, k)) if gammas is None else [g for g in gammas if 0 <= g < k]
     if not gl:
@@ -178,6 +181,7 @@ class HolderResult:
     polytope_reason: str = ""
     statements: tuple = ()  # what is proved on each side, in words
     norm_lower: Optional[LowerBound] = None
+    rioul_lower: Optional[LowerBound] = None  # Rioul's estimate (:mod:`.rioul`), computed beside the norm bound
 
     @property
     def gap(self) -> Optional[Fraction]:
@@ -252,48 +256,52 @@ def holder_bounds(scheme: Scheme, ell_max: int = 16, max_word: int = 6, L: int =
                   max_vertices: Optional[int] = None, progress=None) -> HolderResult:
     """Certified ``lower <= alpha <= upper`` (module docstring for the theorems and conditions).
 
-    The upper bound is tried at the lower bound's gamma (where ``C^gamma`` is certified) and at
-    ``gamma - 1``, with the candidate words of the reduced system's search; the smaller certified
-    value is kept.  ``None`` fields are "unknown".  ``progress(stage)`` (optional, display only)
-    is called at each stage.
+    The lower bound is the polytope's when it closes, else the norms' (a closed polytope is within its
+    relaxation of ``k - 1 - log2 JSR``, which no norm bound exceeds since ``N_l^(1/l) >= JSR``).  The upper
+    bound is tried at the lower bound's gamma (where ``C^gamma`` is certified) with the best candidate
+    words of the reduced system's search (ties: the mirror word), and at ``gamma - 1`` only when that gives
+    nothing.  ``None`` fields are "unknown".  ``progress(stage)`` (optional, display only) is called at
+    each stage.
     """
     if not isinstance(scheme, Scheme):
         raise SchemeError("holder_bounds needs a Scheme (for a family use family.at(t))")
     scheme.check_convergence_conditions()
     tick = progress or (lambda stage: None)
-    tick("lower bound (norms)")
-    lb_norm = lower_bound(scheme, ell_max)
-    lb = lb_norm
+    lb = lb_norm = None
     pstatus, preason = "not tried", ""
     if polytope:
         tick("invariant polytope")
         kw = {} if max_vertices is None else {"max_vertices": max_vertices}
-        plb, pres = polytope_lower(scheme, **kw)
+        lb, pres = polytope_lower(scheme, **kw)
         pstatus, preason = pres.status, pres.reason
-        if plb is not None and (lb is None or plb.value >= lb.value):
-            lb = plb
+    lb_rioul = None
+    if lb is None:  # a closed polytope needs no norm bound: N_l(b_gamma)^(1/l) >= JSR_gamma, so none is larger
+        tick("lower bound (norms)")
+        lb = lb_norm = lower_bound(scheme, ell_max)
+        lb_rioul = rioul_lower(scheme, min(ell_max, 14))
+        if lb_rioul is not None and (lb is None or lb_rioul.value > lb.value):
+            lb = lb_rioul
     if lb is None:
         return HolderResult(scheme, None, None, "no C^0 certificate: nothing is certified", None, pstatus, preason)
     words = None
     rs = reduced_system(scheme)
     if rs.dim:
-        words = [w for _r, w in search_words(rs.T, top=4, ties=True)]
+        found = search_words(rs.T, top=4, ties=True)
+        words = [w for r, w in found if r >= found[0][0] * (1 - 1e-9)]  # the best radius (and its mirror): the smallest bound
     ub, reason = None, ""
-    for g in (lb.gamma, lb.gamma - 1):
+    for g in (lb.gamma, lb.gamma - 1):  # gamma - 1 only when gamma gives nothing (a bound there is <= gamma < lower)
         if g < 0:
             continue
         tick(f"upper bound at gamma = {g} (spectral radii)")
-        u, why = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma), words=words)
-        if u is not None and (ub is None or u.value < ub.value):
-            ub, reason = u, why
-        elif ub is None:
-            reason = why
+        ub, reason = upper_bound(scheme, g, max_word, L, certified_C_gamma=(g <= lb.gamma), words=words)
+        if ub is not None:
+            break
     if ub is not None and lb.value > ub.value:  # pragma: no cover - would be a bug in a theorem's implementation
         raise AssertionError(f"{scheme.name}: certified lower {lb.value} > certified upper {ub.value}")
     exact = _exact_form(lb, ub) if ub is not None else None
     if exact is None and ub is not None and lb is not lb_norm and lb_norm is not None:
         exact = _exact_form(lb_norm, ub)
-    return HolderResult(scheme, lb, ub, reason, exact, pstatus, preason, _statements(lb, ub, exact), lb_norm)
+    return HolderResult(scheme, lb, ub, reason, exact, pstatus, preason, _statements(lb, ub, exact), lb_norm, lb_rioul)
 
 
 def certificates(res: HolderResult) -> dict:
