@@ -1,4 +1,4 @@
-"""Limits before work, reproduce's out folder, honest exit codes (issue 14 findings 8, 9, 10; finding 7 xfail).
+"""Limits before work, reproduce's out folder, honest exit codes (issue 14 findings 7, 8, 9, 10).
 
 Commands that used to allocate gigabytes run in a subprocess under an address-space limit
 (3 GiB), so that a regression fails instead of exhausting the shared machine; their timeouts
@@ -178,7 +178,6 @@ def test_check_sigterm_does_not_claim_it_wrote_files():
 
 
 # ---------------------------------------------------------------- finding 7 (the lead's): floats in the checker
-@pytest.mark.xfail(strict=True, reason="lead: floats in checker proof path")
 def test_huge_outside_bound_is_not_accepted():
     """Issue 14 finding 7: for an ``empty`` certificate of DGL (gamma 1, l 2) on [10^160, 10^160 + 1]
     ``float_dn`` overflows to +inf, so an outside lower bound 10^400 is "re-proved" although the true

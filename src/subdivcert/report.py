@@ -293,6 +293,7 @@ def write_inputs(gen: Path, build: Path) -> list[str]:
         "tables_dfh2005.tex": tables_tex(gen, "dfh2005_", twins),
         "tables_clly2006.tex": tables_tex(gen, "clly2006_", twins),
         "tables_core.tex": tables_tex(gen, "schemes", twins),
+        "tables_regularity.tex": tables_tex(gen, "regularity_", twins),
         "appendix_tables.tex": appendix_tables_tex(twins),
         "algebraic.tex": algebraic_tex(algebraic_numbers(gen)) if twins else "\\emph{No tables in this build.}\n",
         "figures.tex": figures_tex(gen),

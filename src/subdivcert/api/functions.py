@@ -347,9 +347,12 @@ def check(target, progress=False) -> CheckReport:
         return _report([("<dict>", check_certificate(target))])
     p = Path(target)
     if p.is_dir():
-        from ..checker.cli import _collect
+        from ..checker import tree
+        from ..checker.core import FORMAT
+        from ..checker.kinds import KINDS
 
-        paths, _ = _collect([p])
+        rep = tree.account(p, FORMAT, KINDS)  # every certificate of the tree (the accounting is `check --all`'s)
+        paths = list(rep.certificates)
     elif p.exists():
         paths = [p]
     else:

@@ -33,7 +33,10 @@ is its last printed digit, an integer or ``p/q`` is exact, ``u = 0``):
   ``u`` of the true end (it is maximal to its digits): the true end is proved (an exact root,
   a degenerate end, or a bracket whose outer point is within ``u``), never a window cut;
 * ``P_0 = d``: the interval ``(-d, d)`` lies in a component and ``d`` is within ``u`` of the
-  nearer end (Theorem 2's omega_0, truncated toward the inside).
+  nearer end (Theorem 2's omega_0, truncated toward the inside);
+* ``not C^k for A < P < B`` (``<=`` for a closed end): a named ``two_sided`` certificate with
+  gamma = k proves not-C^k on a piece containing the printed interval (a ``two_sided``
+  certificate's proved C^k pieces count as components for the rules above).
 
 Hölder rows (the statement says "Hölder"): ``ours`` is ``exactly E`` (a named ``holder``
 certificate states the closed form E, which that kind re-derives; or E rational with a proved
@@ -98,6 +101,8 @@ class Facts:
     alpha_lo: Fraction | None = None   # Hölder: a proved lower bound of alpha (polytope / holder)
     alpha_hi: Fraction | None = None   # Hölder: a proved upper bound of alpha (spectral / holder)
     alpha_exact: str | None = None     # Hölder: the closed form a holder certificate states (re-derived by its kind)
+    bound: Fraction | None = None      # smoothness: the proved N_l <= bound < 1 (when no exact norm is given)
+    not_pieces: list = field(default_factory=list)  # two_sided: [(lo, hi, open_lo, open_hi)] proved not C^gamma
 
 
 def _end(rec, which: str, edge: Fraction) -> End:
@@ -136,10 +141,25 @@ def facts_of(obj: dict, path: str) -> Facts:
         f.alpha_exact = obj.get("exact") if kind == "holder" and isinstance(obj.get("exact"), str) else None
         return f
     f = Facts(path, kind, nm or "", parse.integer(obj["gamma"], "gamma"), parse.integer(obj["ell"], "ell"))
+    if kind == "two_sided":  # proved C^gamma pieces (components) and proved not-C^gamma pieces
+        for c in obj["c_gamma"]:
+            a, b = parse.rlist(c["interval"], "c_gamma.interval", 2)
+            oa, ob = c["open"]
+            f.components.append((End("degenerate", a, a) if oa else End("bracket", a, a),
+                                 End("degenerate", b, b) if ob else End("bracket", b, b)))
+        for sd in obj.get("sides", []):
+            nec = sd.get("necessary") if isinstance(sd, dict) else None
+            if isinstance(nec, dict) and "interval" in nec:
+                a, b = parse.rlist(nec["interval"], "necessary.interval", 2)
+                oa, ob = nec.get("open", [False, False])
+                f.not_pieces.append((a, b, bool(oa), bool(ob)))
+        f.inside = bool(f.components)
+        return f
     if kind in ("norm", "smoothness"):
         if "norm" in obj:
             f.norm = parse.rational(obj["norm"], "norm")
         bound = parse.rational(obj["bound"], "bound") if "bound" in obj else None
+        f.bound = bound
         f.inside = kind == "smoothness" and ((f.norm is not None and f.norm < 1) or (bound is not None and bound < 1))
     elif kind == "point":
         f.t = parse.rational(obj["t"], "t")
@@ -195,7 +215,7 @@ def _why(ok_in: bool, ok_max: bool, e: End) -> str | None:
 
 
 def _tie_interval(f: Facts, a, b, ca: bool, cb: bool) -> str | None:
-    if f.kind != "range" or not f.components:
+    if f.kind not in ("range", "two_sided") or not f.components:
         return f"{f.path} is not a range certificate with a component"
     (av, au), (bv, bu) = a, b
     why = "no component"
@@ -223,6 +243,7 @@ def _tie_half_width(f: Facts, d) -> str | None:
 
 # ---------------------------------------------------------------- the grammar of `ours`
 _TOKENS = [  # (name, regex); tried in this order, each match removed from the clause
+    ("notinterval", re.compile(rf"not C\^(?P<k>\d+) for (?P<a>{NUM})\s*(?P<la><=?)\s*{PARAM}\s*(?P<lb><=?)\s*(?P<b>{NUM})")),
     ("interval", re.compile(rf"(?P<a>{NUM})\s*(?P<la><=?)\s*{PARAM}\s*(?P<lb><=?)\s*(?P<b>{NUM})")),
     ("bracket", re.compile(rf"(?P<l>[(\[])\s*(?P<a>{NUM})\s*,\s*(?P<b>{NUM})\s*(?P<r>[)\]])")),
     ("half", re.compile(rf"{PARAM}_0\s*=\s*(?P<d>{NUM})")),
@@ -280,6 +301,15 @@ def _tie_token(f: Facts, name: str, m) -> str | None:
         return None
     if name == "point":
         return None if f.kind == "point" and f.inside and f.t == Fraction(g["q"]) else f"{f.path} is not a point certificate inside at {g['q']}"
+    if name == "notinterval":  # the printed interval (with its open/closed ends) lies in a proved not-C^k piece
+        if f.kind != "two_sided" or f.gamma != int(g["k"]):
+            return f"{f.path} is not a two-sided C^{g['k']} certificate"
+        (a, _ua), (b, _ub) = number(g["a"]), number(g["b"])
+        ca, cb = g["la"] == "<=", g["lb"] == "<="
+        for lo, hi, olo, ohi in f.not_pieces:
+            if (lo < a or (lo == a and (not olo or not ca))) and (b < hi or (b == hi and (not ohi or not cb))):
+                return None
+        return f"{f.path}: [{a}, {b}] is not inside a proved not-C^{g['k']} piece"
     if name == "interval":
         return _tie_interval(f, number(g["a"]), number(g["b"]), g["la"] == "<=", g["lb"] == "<=")
     if name == "bracket":
@@ -324,14 +354,14 @@ def _norm_lower_ge(f: Facts, x: Fraction) -> bool:
     accounted for (no float)."""
     from decimal import localcontext
 
-    if f.norm is None or f.ell < 1 or not f.inside:
+    N = f.norm if f.norm is not None else f.bound
+    if N is None or f.ell < 1 or not f.inside:
         return False
     if x <= f.gamma:
         return True
     y = x - f.gamma
     if y > 1:
         return False
-    N = f.norm
     if y.denominator <= 64:  # 2^(p l) N^q <= 1, exactly
         p, q = y.numerator, y.denominator
         return (N.numerator ** q) << (p * f.ell) <= N.denominator ** q
@@ -349,7 +379,7 @@ def _norm_lower_ge(f: Facts, x: Fraction) -> bool:
 
 
 def _lower_facts(certs):
-    return [f for f in certs if f.alpha_lo is not None or (f.kind == "smoothness" and f.norm is not None)]
+    return [f for f in certs if f.alpha_lo is not None or (f.kind == "smoothness" and (f.norm is not None or f.bound is not None))]
 
 
 def _is_below(f: Facts, x: Fraction) -> bool:

@@ -112,8 +112,6 @@ CLLY_HEADER = ["L", "gamma", "l13_lower", "l13_upper", "l13_length", "proved_low
 
 
 def _clly_outputs(ctx, results) -> list[Claim]:
-    from ..certificates import csv_text
-
     rows, claims = [], []
     for L, g, res in results:
         cert = f"{CERT_DIR}/clly_S{L}_C{g}_two_sided.json"
@@ -135,20 +133,42 @@ def _clly_outputs(ctx, results) -> list[Claim]:
                      fmt_decimal(gap, 3, "up") if gap is not None else "", cert])
         if end_len is None:
             continue
+        _lo, _hi, olo, ohi = res.c_gamma()[0]
+
+        def _iv(a, b, oa, ob, inner: bool):
+            """``A < omega <= B``: each end truncated toward the inside of the proved set."""
+            ra, rb = ("up", "down") if inner else ("down", "up")
+            return f"{fmt_decimal(a, 10, ra) if a else '0'} {'<' if oa else '<='} omega {'<' if ob else '<='} {fmt_decimal(b, 10, rb) if b else '0'}"
+
+        pieces = [f"not C^{g} for {_iv(pc.lo, pc.hi, pc.open_lo, pc.open_hi, True)}" for pc in res.not_c_gamma()]
         claims.append(Claim(PAPER, f"clly-S{L}-C{g}-true-range", "CLLY 2006 Table 4 (l = 13), both sides",
                             f"S_{L} is C^{g} exactly on an interval longer than the l = 13 one (omega)",
                             f"[{fmt_decimal(l13_lo, 8)}, {fmt_decimal(l13_hi, 8)}] (l = 13, sufficient only)",
-                            f"C^{g} proved on [{fmt_decimal(p_lo, 10)}, {fmt_decimal(p_hi, 10)}], not C^{g} on "
-                            + " and ".join(pc.interval_text() for pc in res.not_c_gamma())
-                            + f", next to the exact ends {e_lo[1]['decimal']} and {e_hi[1]['decimal']}: the true C^{g} interval "
-                            f"(the component) is longer than the l = 13 one by between "
-                            f"{fmt_decimal(p_len - l13_len, 8, 'down')} and {fmt_decimal(end_len - l13_len, 8, 'up')}",
+                            "; ".join([f"C^{g} for {_iv(p_lo, p_hi, olo, ohi, True)}"] + pieces),
                             "improved", cert,
+                            f"the exact ends {e_lo[1]['decimal']} and {e_hi[1]['decimal']} lie in the undecided gaps (at most "
+                            f"{fmt_decimal(gap, 3, 'up')} wide): the true C^{g} interval is longer than the l = 13 one by between "
+                            f"{fmt_decimal(p_len - l13_len, 8, 'down')} and {fmt_decimal(end_len - l13_len, 8, 'up')}; "
                             "sufficient: the N_13 cover extended by polytope neighbourhoods (JSR < 1); necessary: a real eigenvalue of "
-                            "T_w(b_(gamma-1)) beyond 2^-|w| with exact injectivity on whole omega-intervals (kind two_sided); "
-                            f"undecided gap at most {fmt_decimal(gap, 3, 'up')}"))
-    ctx.write_text("regularity_clly_ranges.csv", csv_text(CLLY_HEADER, rows))
+                            "T_w(b_(gamma-1)) beyond 2^-|w| with exact injectivity on whole omega-intervals (kind two_sided)"))
+    ctx.write_table("regularity_clly_ranges", CLLY_HEADER, rows)
     return claims
+
+
+def _norm_certificate(s, lo) -> dict:
+    """Kind ``smoothness`` (docs/certificates.md): ``N_l(b_gamma) == norm`` (or ``<= bound``) ``< 1``."""
+    from ..certificates import FORMAT, scheme_record
+
+    rec = {"format": FORMAT, "kind": "smoothness", "scheme": scheme_record(s), "gamma": lo.gamma, "ell": lo.ell,
+           "hypotheses": ["Dyn 1992 Thm 3.4 / Dyn-Levin 2002 Cor. 4.11: N_l(b_gamma) < 1 implies C^gamma",
+                          "Rioul 1992 / Dyn-Levin 2002 §4: then alpha >= gamma + min(1, -log2(N_l(b_gamma))/l)"]}
+    if lo.norm_exact is not None:
+        rec["norm"] = fmt_rational(lo.norm_exact)
+        rec["claim"] = f"{s.name} is C^{lo.gamma}: N_{lo.ell}(b_{lo.gamma}) = {lo.norm_exact} < 1"
+    else:
+        rec["bound"] = fmt_rational(lo.norm_bound)
+        rec["claim"] = f"{s.name} is C^{lo.gamma}: N_{lo.ell}(b_{lo.gamma}) <= {lo.norm_bound} < 1"
+    return rec
 
 
 def produce(ctx) -> list[Claim]:
@@ -164,6 +184,12 @@ def produce(ctx) -> list[Claim]:
         (rows_dfh if fam == "dfh2n" else rows_dd).append(row)
         cert = next((f"{CERT_DIR}/{_stem(s.name)}_{k}.json" for k in ("holder", "spectral", "polytope") if k in certs), "")
         lo, up = res.lower, res.upper
+        if lo is not None and lo.method == "norm" and "holder" not in certs:
+            # the lower bound is a norm's (alpha >= gamma + min(1, -log2 N_l / l)): its smoothness certificate, so that
+            # the ledger row can be tied to both of its numbers (check --claims)
+            ncert = f"{CERT_DIR}/{_stem(s.name)}_norm_C{lo.gamma}.json"
+            ctx.write_json(ncert, _norm_certificate(s, lo))
+            cert = "; ".join([ncert] + ([cert] if cert else []))
         ours = (f"exactly {res.exact}" if res.exact else f"[{fmt_decimal(lo.value, 10, 'down')}, {fmt_decimal(up.value, 10, 'up')}]"
                 if lo and up else "unknown")
         if s.name in LITERATURE:

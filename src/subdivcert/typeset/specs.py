@@ -442,6 +442,18 @@ REGULARITY_DFH = Table(
     r"(\texttt{subdivcert.regularity}), 10 decimals rounded toward the outside; exact where they provably meet.",
     (Col("scheme", "scheme", cell=_reg_scheme), Col("published_RH", "printed $R_H$", "decimal", "r")) + _REG_COLS)
 
+REGULARITY_CLLY = Table(
+    "regularity_clly_ranges", r"CLLY $S_L$: the true $C^\gamma$ intervals, proved from both sides",
+    r"CLLY $S_L$, $L\le4$: the $\ell=13$ interval of Table~4 (sufficient only) against the interval proved $C^\gamma$ "
+    r"(the $N_{13}$ cover extended by invariant-polytope neighbourhoods) and the exact ends of the pieces proved not "
+    r"$C^\gamma$ (\texttt{two\_sided} certificates); 12 digits.",
+    (Col("L", "$L$", "int", "r"), Col("gamma", r"$\gamma$", "int", "r"),
+     Col("l13_lower", r"$\ell=13$ lower", "pad:12", "r"), Col("l13_upper", r"$\ell=13$ upper", "pad:12", "r"),
+     Col("proved_lower", "proved lower", "pad:12", "r"), Col("proved_upper", "proved upper", "pad:12", "r"),
+     Col("end_lower", "exact end (lower)", align="r", cell=lambda r: f"${r['end_lower']}$" if r["end_lower"] else ""),
+     Col("end_upper", "exact end (upper)", align="r", cell=lambda r: f"${r['end_upper']}$" if r["end_upper"] else ""),
+     Col("gap_max", "largest gap", align="r", cell=lambda r: f"${r['gap_max']}$" if r["gap_max"] else "")))
+
 # stem -> tables (the first is <stem>.tex, the second <stem>_all.tex)
 TWINS: dict[str, list[Table]] = {  # in the order of the papers
     "dfh2005_sec3": [DFH_SEC3], "dfh2005_convergence": [DFH_CONV], "dfh2005_sec4": [DFH_SEC4],
@@ -453,7 +465,7 @@ TWINS: dict[str, list[Table]] = {  # in the order of the papers
     "clly2006_table4": [CLLY_TABLE4, CLLY_TABLE4_ALL], "clly2006_table4_diffs": [CLLY_TABLE4_DIFFS],
     "clly2006_theorem3": [CLLY_THEOREM3],
     "schemes": [SCHEMES],
-    "regularity_dd": [REGULARITY_DD], "regularity_dfh": [REGULARITY_DFH],
+    "regularity_dd": [REGULARITY_DD], "regularity_dfh": [REGULARITY_DFH], "regularity_clly_ranges": [REGULARITY_CLLY],
 }
 NOT_TWINNED = {"claims": "printed by the report as the per-paper ledgers (subdivcert.report)"}
 
