@@ -159,7 +159,7 @@ def test_2n_point_properties(n):
         assert hb.exact == "2 - log2(9/16)" and r["lb16"].value < pub < hb.lower.value
     else:  # n = 3: §5's table uses norms and spectral radii (the polytope side is the regularity producer's, which
         # brackets alpha = 3.5772329... within 3e-7: tests/test_regularity*.py); norms alone (l <= 16) give 3.4944 < 3.51
-        assert hb.lower.method == "norm" and r["lb16"].value < pub < hb.upper.value
+        assert hb.lower.method in ("norm", "rioul") and r["lb16"].value < pub < hb.upper.value
         assert hb.upper.value < hb.lower.gamma + 1  # the class is exactly C^gamma
 
 

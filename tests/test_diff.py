@@ -319,7 +319,7 @@ def _other_schema(t):
 
 
 def _other_manifest(t):
-    _edit(t, "MANIFEST.json", lambda m: m.__setitem__("format", "subdivcert-manifest/2"))
+    _edit(t, "MANIFEST.json", lambda m: m.__setitem__("format", "subdivcert-manifest/1"))  # the committed tree is /2
 
 
 def _float_rational(t):
@@ -430,10 +430,14 @@ def _script(*args, env=None):
 
 
 def _core_copy(dst: Path) -> Path:
-    """The part of generated/ that `reproduce --only core` writes (plus the ledger and the manifest)."""
+    """The part of generated/ that `reproduce --only core` writes, with a manifest of its own (so that
+    `check --all` accounts for exactly these files; the full ledger would name absent certificates)."""
+    from subdivcert.certificates import write_manifest
+
     shutil.copytree(GEN / "certificates/core", dst / "certificates/core")
-    for f in ("schemes.csv", "schemes.tex", "claims.csv", "errata.md", "MANIFEST.json"):
+    for f in ("schemes.csv", "schemes.tex"):
         shutil.copyfile(GEN / f, dst / f)
+    write_manifest(dst)
     return dst
 
 

@@ -36,7 +36,8 @@ def test_progress_fires_and_leaves_stdout_alone(capsys, argv):
     assert err0 == ""  # not a terminal: no bar by default
     assert "it/s" in err1 or "/s" in err1 or "%" in err1, err1  # tqdm's rate or percentage
     rc2, out2, err2 = _run(capsys, argv + ["--quiet"])
-    assert rc2 == 0 and out2 == out0 and err2 == ""
+    # check's --quiet is also the checker's (only failures and the total on stdout)
+    assert rc2 == 0 and err2 == "" and (out2 == out0 or argv[0] == "check")
 
 
 def test_range_progress_reports_the_share_decided(capsys):

@@ -53,7 +53,7 @@ def test_report_compiles_with_committed_generated(committed_build):
     _pdf_ok(pdf)
     # every CSV's LaTeX twin was \input (so it compiled), in the main text or the appendix
     inputs = "".join((pdf.parent / f).read_text() for f in ("tables_dfh2005.tex", "tables_clly2006.tex", "tables_core.tex",
-                                                             "appendix_tables.tex"))
+                                                             "tables_regularity.tex", "appendix_tables.tex"))
     for c in GENERATED.glob("*.csv"):
         if c.stem in specs.NOT_TWINNED:
             continue

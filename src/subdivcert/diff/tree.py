@@ -33,7 +33,7 @@ from .change import Change, DiffInputError, enclosure, signed_rational, sort_key
 from .tables import compare_tables, ledger_certificates
 
 MANIFEST = "MANIFEST.json"
-MANIFEST_FORMATS = ("subdivcert-manifest/1",)
+MANIFEST_FORMATS = ("subdivcert-manifest/1", "subdivcert-manifest/2")  # /2 adds non_certificates, producers
 RENDERINGS = {".tex": "LaTeX rendering of a table", ".md": "Markdown rendering (of the ledger)",
               ".png": "figure (an image; not compared semantically)", ".svg": "figure (an image; not compared semantically)",
               ".pdf": "document (not compared semantically)"}
