@@ -251,3 +251,24 @@ def test_dask_byte_identical():
         with tension.dask_executor(cluster.scheduler_address) as ex:
             remote = [json_text(r.record()) for r in tension.run_tasks(tasks, ex)]
     assert local == remote
+
+
+def test_split_runs_do_not_depend_on_the_executor():
+    """A split run (tension.PIECES sub-windows) gives byte-identical certificates in process, through a
+    process pool, and through Dask (LocalCluster) (issue 12 item 2); the stitched result is decided
+    and re-proved by the checker."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    core = pytest.importorskip("subdivcert.checker.core")
+    fam = dgl_four_point()
+    serial = json_text(tension.certify_range(fam, 1, 8, pieces=tension.PIECES).record())
+    with ProcessPoolExecutor(2) as ex:
+        pooled = json_text(tension.certify_range(fam, 1, 8, executor=ex).record())
+    assert pooled == serial
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=1, processes=False, dashboard_address=None) as cluster:
+        with tension.dask_executor(cluster.scheduler_address) as ex:
+            dasked = json_text(tension.certify_range(fam, 1, 8, executor=ex).record())
+    assert dasked == serial
+    rec = json.loads(serial)
+    assert rec["kind"] == "range" and len(rec["components"]) == 1 and core.check_certificate(rec).ok
