@@ -76,11 +76,8 @@ def bench(ns=range(3, 11), producer: bool = True, ranges: bool = True) -> dict:
         from subdivcert.regularity import tables
 
         t0 = time.process_time()
-        for item in tables._schemes():
-            tables._task(item)
-        if tables.CLLY_RANGES:
-            for item in tables._clly_rows():
-                tables._clly_task(item)
+        for item in tables._schedule():
+            tables._any_task(item)
         tp = time.process_time() - t0
         out["regularity_producer_seconds_target_25"] = round(tp, 2)
         out["regularity_producer_verdict"] = "met" if tp <= 25 else "missed"

@@ -157,5 +157,21 @@ def test_clly_s2_true_end_is_one_half():
     L, g, res = _clly_task((2, 1))
     up = max(res.not_c_gamma(), key=lambda p: p.lo)
     assert up.end["rational"] == "1/2" and up.lo == Fraction(1, 2) and up.open_lo
-    assert res.c_gamma()[0][1] > Fraction(4999998, 10 ** 7)
+    # the chain stops within ranges.STOP of the (float) crossing: the documented guarantee, not a tuned number
+    assert res.c_gamma()[0][1] > Fraction(1, 2) - ranges.STOP - Fraction(1, 10 ** 9)
     assert check_certificate(json.loads(json_text(res.record()))).ok
+
+
+def test_h_matrix_too_few_points_is_none_not_a_crash():
+    """CLLY S_7 with gamma = 4 crashed (IndexError) at dyadic level 1: 2 L_WINDOW + 1 = 5 points carry no differences of
+    order g0 + 1 = 5.  Such a level is skipped (None), and the injectivity search goes on to a finer one."""
+    from subdivcert.families import clly
+
+    fam = clly(7)
+    t = Fraction(1, 400)
+    for g0 in range(0, 6):
+        H = necessary.h_matrix(fam, g0, t, 1)
+        assert H is None or H.nrows() == 2 * necessary.L_WINDOW + 1 - (g0 + 1)
+    assert necessary.h_matrix(fam, 4, t, 1) is None
+    found = necessary.injectivity_rows(fam, 4, t, 1)
+    assert found is not None and found[0] >= 2

@@ -27,6 +27,11 @@ def to_fraction(x) -> Fraction:
 
     Floats are refused: a float is never an exact input.
     """
+    t = type(x)
+    if t is Fraction:
+        return x
+    if t is _FMPQ:  # the hot case (exact matrices): no isinstance chain
+        return Fraction(int(x.p), int(x.q))
     if isinstance(x, Fraction):
         return x
     if isinstance(x, bool):
@@ -54,7 +59,16 @@ def to_fraction(x) -> Fraction:
     raise TypeError(f"cannot read {x!r} as an exact rational")
 
 
+_FMPQ = flint.fmpq
+
+
 def to_fmpq(x) -> "flint.fmpq":
+    """Convert what :func:`to_fraction` reads to fmpq (an fmpq is returned as it is: fmpq is immutable)."""
+    t = type(x)
+    if t is _FMPQ:
+        return x
+    if t is Fraction:
+        return _FMPQ(x.numerator, x.denominator)
     f = to_fraction(x)
     return flint.fmpq(f.numerator, f.denominator)
 

@@ -220,12 +220,15 @@ def _right_inverse(n: int, order: int) -> list:
 
 
 def h_matrix(family: Family, g0: int, t: Fraction, level: int, L: int = L_WINDOW) -> Optional["flint.fmpq_mat"]:
-    """The ``(g0+1)``-th differences of ``g_u`` at ``p / 2^level`` (rows) for ``u`` (columns), exact; None if ``q(t) = 0``."""
+    """The ``(g0+1)``-th differences of ``g_u`` at ``p / 2^level`` (rows) for ``u`` (columns), exact; None if ``q(t) = 0``
+    or if the level has too few points for differences of that order."""
+    lo, hi = support_bound(family.a0, family.a1)
+    W = list(range(1 - hi, L - lo))
+    if L * 2 ** level + 1 <= g0 + 1 or len(W) <= g0 + 1:
+        return None  # too few points at this level for differences of order g0 + 1 (a finer level is needed)
     vals = phi_dyadic(family, t, level)
     if vals is None:
         return None
-    lo, hi = support_bound(family.a0, family.a1)
-    W = list(range(1 - hi, L - lo))
     G = [[vals.get(p - j * 2 ** level, Fraction(0)) for j in W] for p in range(L * 2 ** level + 1)]
     return _fmat(_diff_rows(len(G), g0 + 1)) * _mat(G) * _fmat(_right_inverse(len(W), g0 + 1))
 

@@ -38,7 +38,7 @@ from .polytope import PolytopeCertificate, _col, _inv_norm1, _short, _witness_va
 from .spectral import search_words
 from .transitions import transitions_on
 
-MAX_VERTICES = 400  # per polytope of the chain
+MAX_VERTICES = 1200  # per polytope of the chain (CLLY S_8, C^1 needs 518 near its end)
 MAX_STEPS = 400  # polytopes tried per chain
 MAX_WORD = 6  # candidate words of a chain's polytopes (a speed-up: a wrong candidate costs vertices, never soundness)
 
@@ -101,7 +101,7 @@ def neighbourhood(family: Family, gamma: int, t0: Fraction, max_vertices: int = 
     one = flint.fmpq(1)
     pairs = [(i, e) for i in range(len(V)) for e in range(len(T1))]
     ys = [T1[e] * V[i] for i, e in pairs]
-    Y = np.array([[float(to_fraction(x)) for x in y.entries()] for y in ys])
+    Y = np.array([[float(x) for x in y.entries()] for y in ys])  # floats guide the witness search only
     found = lp.solve_batch(Vt, Y, [start] * len(pairs)) if len(start) == Vt.shape[1] else [None] * len(pairs)
     wits, M = [], flint.fmpq(0)
     for (i, e), y, res in zip(pairs, ys, found):
@@ -127,12 +127,19 @@ def extend(family: Family, gamma: int, f: Fraction, target: Fraction, direction:
     within ``stop`` of ``target``; returns ``(neighbourhoods, new frontier, reason)`` (reason "ok" or "budget")."""
     out: list = []
     step = abs(target - f) / 8
+    kappa = None  # delta / |target - t0| of the last kept neighbourhood (a speed-up: it only places the next t0)
     tried = 0
     while abs(target - f) > stop:
         if tried >= max_steps:
             return out, f, "budget"
         tried += 1
         room = abs(target - f)
+        if kappa is not None:
+            # delta(t) ~ kappa |target - t| (the slack 1 - JSR is about linear near target): the t0 whose
+            # neighbourhood just reaches back to f, with a 10 % margin
+            k = 0.9 * kappa
+            step = min(step, Fraction(room) * Fraction(k) / (1 + Fraction(k)) / Fraction(9, 10))
+            kappa = None
         step = min(step, room / 2)
         t0 = f + direction * _short_rational(float(step) * 0.9, 60)
         if direction * (t0 - f) <= 0 or direction * (target - t0) <= 0:
@@ -148,4 +155,6 @@ def extend(family: Family, gamma: int, f: Fraction, target: Fraction, direction:
         out.append(nb)
         f = nb.hi if direction > 0 else nb.lo
         step = nb.delta * Fraction(3, 2)
+        if abs(target - t0) > 0:
+            kappa = float(nb.delta / abs(target - t0))
     return out, f, "ok"

@@ -347,7 +347,7 @@ def _starts(rs, top, md, exact_rho):
                         v = [-x for x in v]
                     out.append((np.array([float(x) for x in v]), _col(v)))
         else:
-            Pf = np.array([[float(to_fraction(P[i, j])) for j in range(P.ncols())] for i in range(P.nrows())])
+            Pf = np.array([[float(P[i, j]) for j in range(P.ncols())] for i in range(P.nrows())])
             ev, vec = np.linalg.eig(Pf)
             i = int(np.argmax(abs(ev)))
             vs = [vec[:, i].real, vec[:, i].imag] if abs(ev[i].imag) > 1e-12 else [vec[:, i].real]

@@ -87,7 +87,7 @@ def simple_words(max_len: int, letters: int = 2):
 
 
 def float_matrices(B) -> list[np.ndarray]:
-    return [np.array([[float(to_fraction(M[i, j])) for j in range(M.ncols())] for i in range(M.nrows())]) for M in B]
+    return [np.array([[float(M[i, j]) for j in range(M.ncols())] for i in range(M.nrows())]) for M in B]
 
 
 def search_words(B, max_word: int = MAX_WORD, top: int = 3, letters: Optional[int] = None, ties: bool = False) -> list[tuple[float, tuple]]:

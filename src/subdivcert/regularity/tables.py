@@ -66,7 +66,9 @@ HEADER = ["scheme", "lower", "lower_decimal", "lower_method", "upper", "upper_de
 
 
 # ------------------------------------------------------------------ CLLY S_L: two-sided C^gamma ranges
-CLLY_LS = range(1, 5)  # Table 4 rows of L = 1..4 (L = 5..8 work too, at 5-20 s of CPU per row: beyond the budget)
+# Table 4 rows of L = 1..4.  L = 5..8 work too (``subdivcert range clly:L --gamma G --sides both``; docs/regularity.md has
+# the measured table), but they cost 2-25 s of CPU and 2-70 MB of certificate per row (300 MB in all): not committed.
+CLLY_LS = range(1, 5)
 CLLY_RANGES = True  # part of this producer
 
 
@@ -171,8 +173,22 @@ def _norm_certificate(s, lo) -> dict:
     return rec
 
 
+def _any_task(item):
+    kind, x = item
+    return kind, (_task(x) if kind == "scheme" else _clly_task(x))
+
+
+def _schedule() -> list:
+    """Every task of the producer, the costliest first (CLLY two-sided rows by descending L: a speed-up only,
+    so that two workers finish together; the outputs are written in a fixed order whatever the schedule)."""
+    clly_items = sorted(_clly_rows(), key=lambda it: (-it[0], -it[1])) if CLLY_RANGES else []
+    return [("clly", it) for it in clly_items] + [("scheme", it) for it in _schemes()]
+
+
 def produce(ctx) -> list[Claim]:
-    results = ctx.map(_task, _schemes(), label="regularity")
+    done = ctx.map(_any_task, _schedule(), label="regularity")
+    results = [r for kind, r in done if kind == "scheme"]  # _schemes() order
+    clly_results = sorted((r for kind, r in done if kind == "clly"), key=lambda r: (r[0], r[1]))
     claims = []
     rows_dd, rows_dfh = [], []
     for fam, n, s, res, certs in results:
@@ -211,5 +227,5 @@ def produce(ctx) -> list[Claim]:
     ctx.write_table("regularity_dd", HEADER, rows_dd)
     ctx.write_table("regularity_dfh", ["published_RH"] + HEADER, [[PUB_RH[i + 1]] + r for i, r in enumerate(rows_dfh)])
     if CLLY_RANGES:
-        claims += _clly_outputs(ctx, ctx.map(_clly_task, _clly_rows(), label="clly two-sided ranges"))
+        claims += _clly_outputs(ctx, clly_results)
     return claims
