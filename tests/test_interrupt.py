@@ -153,3 +153,36 @@ def test_deterministic_dask_local_cluster(tmp_path, reference):
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None) as cluster:
         assert main(["reproduce", "--only", "core", "--out", str(d), "--dask", cluster.scheduler_address]) == 0
     assert _snapshot(d) == reference
+
+
+def test_signal_inside_a_write_leaves_no_temporary_file(tmp_path, monkeypatch):
+    """A SIGTERM that arrives just after the temporary file is created (the CLI's handler raises) waits until the
+    file is complete: no ``.x.json.*.tmp`` is left and ``x.json`` holds the new bytes.  (Before the signals were
+    held back, the exception left the temporary file behind: seen once in ``test_interrupt_leaves_old_or_new``,
+    SIGTERM while writing, jobs 1.)"""
+    import tempfile
+
+    from subdivcert import certificates
+
+    class Stop(Exception):
+        pass
+
+    def handler(signum, frame):
+        raise Stop()
+
+    real = tempfile.mkstemp
+
+    def mkstemp(*a, **k):
+        r = real(*a, **k)
+        os.kill(os.getpid(), signal.SIGTERM)  # the worst moment: the file exists, the clean-up is not armed yet
+        return r
+
+    monkeypatch.setattr(certificates.tempfile, "mkstemp", mkstemp)
+    prev = signal.signal(signal.SIGTERM, handler)
+    try:
+        with pytest.raises(Stop):
+            certificates.atomic_write_bytes(tmp_path / "x.json", b"new")
+    finally:
+        signal.signal(signal.SIGTERM, prev)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.json"]
+    assert (tmp_path / "x.json").read_bytes() == b"new"

@@ -13,6 +13,7 @@ import hashlib
 import io
 import json
 import os
+import signal
 import tempfile
 from decimal import Decimal, ROUND_CEILING, ROUND_FLOOR, localcontext
 from fractions import Fraction
@@ -22,23 +23,41 @@ from typing import Iterable, Sequence
 FORMAT = "subdivcert-cert/1"
 
 
+# SIGINT and SIGTERM are held back while one file is written (the CLI turns them into exceptions, which could
+# otherwise arrive between mkstemp and the clean-up and leave a temporary file behind); they are delivered as
+# soon as the file is complete or removed.
+_DEFERRED = (signal.SIGINT, signal.SIGTERM)
+_CAN_MASK = hasattr(signal, "pthread_sigmask")
+
+
 def atomic_write_bytes(path: os.PathLike | str, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same folder, fsync'ed and renamed over it:
+    the path holds the old or the new bytes, never part of them, and no temporary file is left behind,
+    whatever signal arrives (SIGINT and SIGTERM wait for the end of the write; SIGKILL may leave one
+    ``.NAME.*.tmp`` file, which ``reproduce`` removes as stale on its next run)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
+    old_mask = signal.pthread_sigmask(signal.SIG_BLOCK, _DEFERRED) if _CAN_MASK else None
     try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, 0o644)  # mkstemp creates 0600; outputs are ordinary readable files
-        os.replace(tmp, path)
-    except BaseException:
+        tmp = None
         try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+            fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
+                fh.flush()
+                os.fsync(fh.fileno())
+            os.chmod(tmp, 0o644)  # mkstemp creates 0600; outputs are ordinary readable files
+            os.replace(tmp, path)
+        except BaseException:
+            if tmp is not None:
+                try:
+                    os.unlink(tmp)
+                except FileNotFoundError:
+                    pass
+            raise
+    finally:
+        if old_mask is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old_mask)
 
 
 def atomic_write_text(path, text: str) -> None:
