@@ -159,7 +159,7 @@ def test_signal_inside_a_write_leaves_no_temporary_file(tmp_path, monkeypatch):
     """A SIGTERM that arrives just after the temporary file is created (the CLI's handler raises) waits until the
     file is complete: no ``.x.json.*.tmp`` is left and ``x.json`` holds the new bytes.  (Before the signals were
     held back, the exception left the temporary file behind: seen once in ``test_interrupt_leaves_old_or_new``,
-    SIGTERM while writing, jobs 1.)"""
+    SIGTERM while writing, jobs 1; a signal mask in the writing thread was not enough, see below.)"""
     import tempfile
 
     from subdivcert import certificates
@@ -177,12 +177,20 @@ def test_signal_inside_a_write_leaves_no_temporary_file(tmp_path, monkeypatch):
         os.kill(os.getpid(), signal.SIGTERM)  # the worst moment: the file exists, the clean-up is not armed yet
         return r
 
+    import threading
+
     monkeypatch.setattr(certificates.tempfile, "mkstemp", mkstemp)
     prev = signal.signal(signal.SIGTERM, handler)
+    # a second thread, as in reproduce (a process pool's manager thread): a per-thread signal mask in the writer
+    # would let the kernel hand the signal to it, and the main thread would still raise inside mkstemp
+    done = threading.Event()
+    other = threading.Thread(target=done.wait, daemon=True)
+    other.start()
     try:
         with pytest.raises(Stop):
             certificates.atomic_write_bytes(tmp_path / "x.json", b"new")
     finally:
+        done.set()
         signal.signal(signal.SIGTERM, prev)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["x.json"]
     assert (tmp_path / "x.json").read_bytes() == b"new"

@@ -8,6 +8,7 @@ old or the new file.  Output is deterministic: no timestamps, sorted keys,
 """
 from __future__ import annotations
 
+import contextlib
 import csv
 import hashlib
 import io
@@ -15,6 +16,7 @@ import json
 import os
 import signal
 import tempfile
+import threading
 from decimal import Decimal, ROUND_CEILING, ROUND_FLOOR, localcontext
 from fractions import Fraction
 from pathlib import Path
@@ -23,11 +25,35 @@ from typing import Iterable, Sequence
 FORMAT = "subdivcert-cert/1"
 
 
-# SIGINT and SIGTERM are held back while one file is written (the CLI turns them into exceptions, which could
-# otherwise arrive between mkstemp and the clean-up and leave a temporary file behind); they are delivered as
-# soon as the file is complete or removed.
+# SIGINT and SIGTERM are held back while one file is written: the CLI turns them into exceptions, which could
+# otherwise arrive between mkstemp and the clean-up and leave a temporary file behind.  Python runs signal
+# handlers in the main thread only, so swapping the handlers there is enough; a per-thread signal mask is not
+# (another thread, e.g. a process pool's manager, would take the signal and the main thread still raise).
 _DEFERRED = (signal.SIGINT, signal.SIGTERM)
-_CAN_MASK = hasattr(signal, "pthread_sigmask")
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """Inside: SIGINT and SIGTERM are recorded, not acted on.  On exit the previous handlers are restored and
+    each recorded signal is handed to its handler (a default action is re-delivered with ``os.kill``)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield  # handlers never run in this thread: nothing can interrupt it here
+        return
+    got: list = []
+    saved = {}
+    try:
+        for s in _DEFERRED:
+            saved[s] = signal.signal(s, lambda signum, frame: got.append(signum))
+        yield
+    finally:
+        for s, h in saved.items():
+            signal.signal(s, h)
+        for s in dict.fromkeys(got):
+            h = saved[s]
+            if callable(h):
+                h(s, None)
+            elif h == signal.SIG_DFL:
+                os.kill(os.getpid(), s)
 
 
 def atomic_write_bytes(path: os.PathLike | str, data: bytes) -> None:
@@ -37,8 +63,7 @@ def atomic_write_bytes(path: os.PathLike | str, data: bytes) -> None:
     ``.NAME.*.tmp`` file, which ``reproduce`` removes as stale on its next run)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    old_mask = signal.pthread_sigmask(signal.SIG_BLOCK, _DEFERRED) if _CAN_MASK else None
-    try:
+    with _signals_held():
         tmp = None
         try:
             fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
@@ -55,9 +80,6 @@ def atomic_write_bytes(path: os.PathLike | str, data: bytes) -> None:
                 except FileNotFoundError:
                     pass
             raise
-    finally:
-        if old_mask is not None:
-            signal.pthread_sigmask(signal.SIG_SETMASK, old_mask)
 
 
 def atomic_write_text(path, text: str) -> None:
