@@ -272,3 +272,44 @@ def test_split_runs_do_not_depend_on_the_executor():
     assert dasked == serial
     rec = json.loads(serial)
     assert rec["kind"] == "range" and len(rec["components"]) == 1 and core.check_certificate(rec).ok
+
+
+def _cauchy_R_fractions(coeffs):
+    """The earlier pure-Fraction cauchy_R (reference: the FLINT version must return the same R, since the window
+    is part of every range certificate)."""
+    l = len(coeffs) - 1
+    while l >= 0 and coeffs[l] == 0:
+        l -= 1
+    if l < 1:
+        return None
+    lead = abs(coeffs[l])
+    lower = [abs(c) for c in coeffs[:l]]
+
+    def q(x):
+        return lead * x ** l - sum(c * x ** k for k, c in enumerate(lower)) - 1
+
+    x = Fraction(1, 10 ** 12)
+    while q(x) <= 0:
+        x *= 2
+    e = math.floor(math.log10(float(x)))
+    for mant in range(10, 100):
+        cand = Fraction(mant) * Fraction(10) ** (e - 1)
+        if cand >= x / 2 and q(cand) > 0:
+            return cand
+    return x
+
+
+_rat = st.fractions(min_value=-10 ** 6, max_value=10 ** 6, max_denominator=10 ** 9)
+
+
+@settings(max_examples=200, deadline=None, derandomize=True)
+@given(st.lists(_rat, min_size=1, max_size=14))
+def test_cauchy_R_is_the_fraction_version(coeffs):
+    """Law: the same R as the reference, and |p(t)| >= 1 for |t| >= R (checked at R and 2R)."""
+    from subdivcert.tension.window import cauchy_R
+
+    R = cauchy_R(coeffs)
+    assert R == _cauchy_R_fractions(coeffs)
+    if R is not None:
+        for t in (R, -R, 2 * R, -2 * R):
+            assert abs(sum(c * t ** k for k, c in enumerate(coeffs))) >= 1

@@ -5,9 +5,11 @@ import math
 from fractions import Fraction
 from typing import Optional
 
+import flint
 import numpy as np
 
 from .. import norms
+from ..laurent import to_fmpq
 from ..schemes import Family, SchemeError
 from .problem import Problem
 
@@ -21,9 +23,14 @@ def cauchy_R(coeffs: list[Fraction]) -> Optional[Fraction]:
         return None
     lead = abs(coeffs[l])
     lower = [abs(c) for c in coeffs[:l]]
+    # |a_l| x^l - sum |a_k| x^k - 1 ; one sign change: one positive root.  Exact (FLINT), as the Fraction sum was,
+    # so R is the same number; only faster (this loop was a sixth of Table 4's CPU time).
+    qc = [-c for c in lower] + [lead]
+    qc[0] -= 1
+    qp = flint.fmpq_poly([to_fmpq(c) for c in qc])
 
-    def q(x):  # |a_l| x^l - sum |a_k| x^k - 1 ; one sign change: one positive root
-        return lead * x ** l - sum(c * x ** k for k, c in enumerate(lower)) - 1
+    def q(x):  # an exact fmpq: only its sign is used
+        return qp(to_fmpq(x))
 
     x = Fraction(1, 10 ** 12)
     while q(x) <= 0:
