@@ -69,7 +69,9 @@ from .spectral import float_matrices, leading_eigenvalue, search_words
 from .transitions import difference_transitions, word_product
 
 MAX_VERTICES = 4000
-RELAX = 1e-9  # relaxed mode: search at rho_est (1 + RELAX), prove at (1 + RELAX)^2 (1e-9: brackets ~3e-9 for the cost of 1e-7; 1e-10 does not close dfh2n:9, 10 in the vertex budget)
+# relaxed mode: search at rho_est (1 + RELAX), prove at (1 + RELAX)^2.  1e-9 gives brackets of ~3e-9 for the cost
+# of 1e-7 (which gave ~2.9e-7); 1e-10 does not close dfh2n:9 and dfh2n:10 within the vertex budget.
+RELAX = 1e-9
 
 THEOREM_POLYTOPE = ("Guglielmi-Protasov 2013 Thm 3.3 / Jungers 2009 Prop 1.4: V spans R^d and T_e v_i/rho = sum c_j v_j + r with "
                     "sum|c_j| + ||V_B^-1||_1 ||r||_1 <= 1 for every e, i (V_B: d independent vertices) imply that the gauge of "
