@@ -95,24 +95,9 @@ def no_root_in(p: list[int], a: Fraction, b: Fraction) -> bool:
         return False
     if a == b:
         return True
-    todo = [(a, b, 0)]
-    while todo:
-        lo, hi, depth = todo.pop()
-        v = variations(moebius(p, lo, hi))
-        if v == 0:
-            continue
-        if v % 2 == 1:
-            return False  # an odd number of roots in (lo, hi): at least one
-        if depth >= MAX_DEPTH:
-            if tpoly.count_roots([Fraction(x) for x in p], lo, hi) > 0:
-                return False
-            continue
-        mid = (lo + hi) / 2
-        if evaluate(p, mid) == 0:
-            return False
-        todo.append((lo, mid, depth + 1))
-        todo.append((mid, hi, depth + 1))
-    return True
+    # p(a) != 0 and p(b) != 0: the closed and the open question agree, and the open test's stripping of
+    # end-point zeros never strips anything (every end of a bisection piece is a or b or a checked non-root)
+    return no_root_in_open(p, a, b)
 
 
 def _strip(c: list[int]) -> list[int]:
@@ -133,7 +118,8 @@ def no_root_in_open(p: list[int], a: Fraction, b: Fraction) -> bool:
     Descartes after the Moebius map ``x = (a + b y)/(1 + y)`` counts the roots in ``(a, b)``
     (``y in (0, oo)``); a root at ``a`` or ``b`` only makes the transformed coefficients start or
     end with zeros, which are stripped.  Bisection at interior points that are not roots, and
-    Sturm's count minus the end-point roots as the last resort, as in :func:`no_root_in`."""
+    Sturm's count minus the end-point roots as the last resort (:func:`no_root_in` is this test after
+    its end points are checked)."""
     p = _trim(p)
     if not p:
         return False
