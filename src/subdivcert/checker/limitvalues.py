@@ -33,16 +33,23 @@ def dyadic_values(a, level: int) -> dict:
     s = sum(v)
     if s == 0:
         raise Reject("phi at the integers sums to 0: not a convergent scheme")
-    vals = {i: x / s for i, x in zip(idx, v)}
+    return refine(a, {i: x / s for i, x in zip(idx, v)}, level)
+
+
+def refine(a, vals: dict, level: int) -> dict:
+    """From ``vals = {i: phi(i)}`` at the integers of ``[lo, hi]`` to ``{p: phi(p / 2^level)}``, by
+    ``phi(p/2^M) = sum_j a_j phi((p - j 2^(M-1)) / 2^(M-1))`` level by level (exact)."""
+    off, c = a
+    lo, hi = off, off + len(c) - 1
     for M in range(1, level + 1):
         new = {}
         for p in range(lo * 2 ** M, hi * 2 ** M + 1):
-            # phi(p/2^M) = sum_j a_j phi((p - j 2^(M-1)) / 2^(M-1))
             tot = Fraction(0)
             for j in range(lo, hi + 1):
                 q = p - j * 2 ** (M - 1)
-                if q in vals and coef(j):
-                    tot += coef(j) * vals[q]
+                cj = c[j - off]
+                if cj and q in vals:
+                    tot += cj * vals[q]
             new[p] = tot
         vals = new
     return vals

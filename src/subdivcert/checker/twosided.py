@@ -16,12 +16,13 @@ Re-proved from the family's masks alone (``docs/certificates.md``, kind ``two_si
 from __future__ import annotations
 
 from fractions import Fraction
-from math import comb
 
 from . import linalg, parse, symbol, tpoly
 from .kinds import H_STURM, _family, _family_difference, check_range
+from .limitvalues import refine
 from .polytope import check_polytope
 from .result import CertificateFormatError, CheckResult, Reject
+from .spectral import _diff_rows, _right_inverse
 
 MAX_LEVEL = 6
 MAX_NEIGHBOURHOODS = 2000
@@ -134,32 +135,11 @@ def _h_matrix(a0, a1, t, lo, hi, g0, level, L):
     v = _solve(rows, [Fraction(0)] * (len(idx) - 1) + [Fraction(1)])
     vals = dict(zip(idx, v))
     vals[lo] = vals[hi] = Fraction(0)
-    for M in range(1, level + 1):
-        new = {}
-        for p in range(lo * 2 ** M, hi * 2 ** M + 1):
-            tot = Fraction(0)
-            for j in range(lo, hi + 1):
-                qq = p - j * 2 ** (M - 1)
-                cj = _coef(a, j)
-                if cj and qq in vals:
-                    tot += cj * vals[qq]
-            new[p] = tot
-        vals = new
+    vals = refine(a, vals, level)
     W = list(range(1 - hi, L - lo))
     G = [[vals.get(p - j * 2 ** level, Fraction(0)) for j in W] for p in range(L * 2 ** level + 1)]
     order = g0 + 1
-    Dp = [[Fraction((-1) ** (order - (c - r)) * comb(order, c - r)) if 0 <= c - r <= order else Fraction(0) for c in range(len(G))]
-          for r in range(len(G) - order)]
-    n, dim = len(W), len(W) - order
-    R = [[Fraction(0)] * dim for _ in range(n)]
-    for col in range(dim):  # F_0 = ... = F_(order-1) = 0, then forward substitution
-        F = [Fraction(0)] * n
-        for r in range(dim):
-            s = sum(((-1) ** (order - k)) * comb(order, k) * F[r + k] for k in range(order))
-            F[r + order] = (Fraction(1) if r == col else Fraction(0)) - s
-        for i in range(n):
-            R[i][col] = F[i]
-    return linalg.mul(linalg.mul(Dp, G), R)
+    return linalg.mul(linalg.mul(_diff_rows(len(G), order), G), _right_inverse(len(W), order))
 
 
 def _check_piece(a0, a1, gamma, piece, out, prm):
